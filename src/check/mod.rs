@@ -1,0 +1,163 @@
+//! Stage 3: checks on the IR that names alone cannot catch: numbers in range,
+//! shapes well formed, grids of a sane size. Returns every problem, in order.
+//!
+//! Name resolution errors come from `ir::lower`; this stage assumes the IR is
+//! structurally whole and only judges its values.
+
+use crate::diagnostic::{Diagnostic, MAX_GRID_POINTS, Problem};
+use crate::ir::{Controller, Fusion, Term, Variable};
+use crate::membership::Shape;
+
+/// Every value problem of the controller.
+pub fn check(controller: &Controller) -> Vec<Diagnostic> {
+    let mut diagnostics = Vec::new();
+    for variable in controller.inputs.iter().chain(&controller.outputs) {
+        check_variable(variable, &mut diagnostics);
+    }
+    for behaviour in &controller.behaviours {
+        if !(0.0..=1.0).contains(&behaviour.threshold) {
+            diagnostics.push(
+                Problem::OutOfUnitRange {
+                    setting: "threshold",
+                    value: behaviour.threshold,
+                }
+                .at(behaviour.threshold_span),
+            );
+        }
+        for rule in &behaviour.rules {
+            if !(0.0..=1.0).contains(&rule.weight) {
+                diagnostics.push(
+                    Problem::OutOfUnitRange {
+                        setting: "weight",
+                        value: rule.weight,
+                    }
+                    .at(rule.weight_span),
+                );
+            }
+        }
+    }
+    let Fusion::Lexicographic {
+        tolerance,
+        tolerance_span,
+        ..
+    } = &controller.fusion;
+    if !(0.0..=1.0).contains(tolerance) {
+        diagnostics.push(
+            Problem::OutOfUnitRange {
+                setting: "tolerance",
+                value: *tolerance,
+            }
+            .at(*tolerance_span),
+        );
+    }
+    diagnostics
+}
+
+fn check_variable(variable: &Variable, diagnostics: &mut Vec<Diagnostic>) {
+    let finite = variable.min.is_finite() && variable.max.is_finite();
+    if finite && variable.min >= variable.max {
+        diagnostics.push(
+            Problem::EmptyUniverse {
+                min: variable.min,
+                max: variable.max,
+            }
+            .at(variable.universe_span),
+        );
+    }
+    if let Some(step) = variable.step.filter(|s| s.is_finite()) {
+        if step <= 0.0 {
+            diagnostics.push(Problem::StepNotPositive { step }.at(variable.step_span));
+        } else if finite && variable.max > variable.min {
+            let points = (variable.max - variable.min) / step + 1.0;
+            if points > MAX_GRID_POINTS as f64 {
+                diagnostics.push(Problem::TooManyPoints { points }.at(variable.step_span));
+            }
+        }
+    }
+    for term in &variable.terms {
+        if let Some(problem) = shape_problem(term) {
+            // Point at the one parameter at fault where there is one.
+            let parameter = match problem {
+                Problem::SigmaNotPositive { .. } => term.param_spans.get(1),
+                Problem::ZeroSlope => term.param_spans.first(),
+                _ => None,
+            };
+            diagnostics.push(problem.at(parameter.copied().unwrap_or(term.args_span)));
+        }
+    }
+}
+
+/// What is wrong with a term's parameters, if anything.
+fn shape_problem(term: &Term) -> Option<Problem> {
+    if term.shape.parameters().iter().any(|p| !p.is_finite()) {
+        return None; // Already reported where the number was written.
+    }
+    let out_of_order = |shape, order| Some(Problem::ParametersOutOfOrder { shape, order });
+    match term.shape {
+        Shape::Gaussian { sigma, .. } if sigma <= 0.0 => Some(Problem::SigmaNotPositive { sigma }),
+        Shape::Sigmoid { slope: 0.0, .. } => Some(Problem::ZeroSlope),
+        Shape::Triangle { a, b, c } if !(a <= b && b <= c && a < c) => {
+            out_of_order("triangle", "a <= b <= c and a < c")
+        }
+        Shape::Trapezoid { a, b, c, d } if !(a <= b && b <= c && c <= d && a < d) => {
+            out_of_order("trapezoid", "a <= b <= c <= d and a < d")
+        }
+        Shape::ZShape { start, end } if start >= end => out_of_order("zshape", "start < end"),
+        Shape::SShape { start, end } if start >= end => out_of_order("sshape", "start < end"),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn codes(text: &str) -> Vec<&'static str> {
+        let (file, syntax) = crate::syntax::parse(text);
+        assert!(syntax.is_empty(), "{syntax:#?}");
+        let (controller, names) = crate::ir::lower(&file);
+        assert!(names.is_empty(), "{names:#?}");
+        check(&controller).iter().map(|d| d.code).collect()
+    }
+
+    #[test]
+    fn accepts_good_values() {
+        assert!(
+            codes(
+                "output u in [0, 1] step 0.5 { S = triangle(0, 0, 1)  T = trapezoid(0, 1, 1, 1) }"
+            )
+            .is_empty()
+        );
+    }
+
+    #[test]
+    fn rejects_bad_shapes_universes_and_steps() {
+        assert_eq!(
+            codes("input x in [1, 1] { A = gaussian(0, 0) }"),
+            vec!["E0205", "E0202"]
+        );
+        assert_eq!(
+            codes("output u in [0, 1] step -1 { A = sigmoid(0, 1) }"),
+            vec!["E0206", "E0203"]
+        );
+        assert_eq!(
+            codes("output u in [0, 1] step 1e-7 { A = triangle(1, 0, 2) }"),
+            vec!["E0207", "E0204"]
+        );
+        assert_eq!(
+            codes(
+                "input x in [0, 1] { A = zshape(1, 0)  B = sshape(1, 1)  C = trapezoid(0, 2, 1, 3) }"
+            ),
+            vec!["E0204"; 3]
+        );
+    }
+
+    #[test]
+    fn rejects_settings_outside_unit_range() {
+        let text = "input x in [0, 1] { A = sigmoid(1, 0) }
+output u in [0, 1] step 0.5 { S = gaussian(0, 1) }
+behaviour b { threshold 1.5  rule if x is A then u is S with 2 }
+fusion lexicographic { priority b  tolerance -0.1  tiebreak u largest }";
+        assert_eq!(codes(text), vec!["E0208"; 3]);
+    }
+}

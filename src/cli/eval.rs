@@ -1,0 +1,280 @@
+//! `bbfm eval FILE --set NAME=VALUE ... [--json] [--trace]` and
+//! `bbfm eval FILE --csv INPUTS.csv`.
+
+use super::files::{format_value, load, read_source, report};
+use super::{INPUT_ERRORS, OK, USAGE};
+use crate::engine::{Engine, StageOutcome, Trace};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args, Debug)]
+pub struct EvalArgs {
+    /// The rule file.
+    file: PathBuf,
+    /// An input value, e.g. `--set d_f=0.4`; every input needs one.
+    #[arg(long = "set", value_name = "NAME=VALUE", conflicts_with = "csv")]
+    set: Vec<String>,
+    /// Evaluate every row of a CSV file whose header names the inputs; prints a CSV of inputs and outputs.
+    #[arg(long, value_name = "INPUTS.csv")]
+    csv: Option<PathBuf>,
+    /// Print JSON: `{"outputs": {...}}`, plus `"trace"` with --trace.
+    #[arg(long)]
+    json: bool,
+    /// Show rule strengths, behaviour sets and every fusion stage.
+    #[arg(long)]
+    trace: bool,
+}
+
+pub fn run(args: &EvalArgs) -> u8 {
+    let (_, _, tables) = match load(&args.file) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let mut engine = Engine::new(tables);
+    match &args.csv {
+        Some(path) => run_csv(&mut engine, path),
+        None => run_one(&mut engine, args),
+    }
+}
+
+/// The input vector from `--set` arguments, or a usage error.
+fn inputs_from_sets(engine: &Engine, sets: &[String]) -> Result<Vec<f64>, String> {
+    let names: Vec<&str> = engine
+        .tables()
+        .inputs
+        .iter()
+        .map(|i| i.name.as_str())
+        .collect();
+    let mut values = vec![None; names.len()];
+    for set in sets {
+        let Some((name, text)) = set.split_once('=') else {
+            return Err(format!("`--set {set}` is not NAME=VALUE"));
+        };
+        let (name, text) = (name.trim(), text.trim());
+        let Some(index) = names.iter().position(|n| *n == name) else {
+            let hint = match crate::suggest::closest(name, names.iter().copied()) {
+                Some(near) => format!("did you mean `{near}`?"),
+                None => format!("the inputs are {}", names.join(", ")),
+            };
+            return Err(format!(
+                "`{name}` is not an input of the controller; {hint}"
+            ));
+        };
+        let value: f64 = text
+            .parse()
+            .map_err(|_| format!("`{text}` is not a number (in `--set {set}`)"))?;
+        if value.is_nan() {
+            return Err(format!("input `{name}` is NaN; give a number"));
+        }
+        values[index] = Some(value);
+    }
+    let missing: Vec<&str> = names
+        .iter()
+        .zip(&values)
+        .filter(|(_, v)| v.is_none())
+        .map(|(n, _)| *n)
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "no value for {}; add {}",
+            missing.join(", "),
+            missing
+                .iter()
+                .map(|m| format!("--set {m}=VALUE"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+    }
+    Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
+}
+
+fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
+    let inputs = match inputs_from_sets(engine, &args.set) {
+        Ok(inputs) => inputs,
+        Err(message) => {
+            eprintln!("error: {message}");
+            return USAGE;
+        }
+    };
+    let trace = match engine.decide_traced(&inputs) {
+        Ok(trace) => trace,
+        Err(error) => {
+            eprintln!("error: {error}");
+            return INPUT_ERRORS;
+        }
+    };
+    if args.json {
+        let outputs: serde_json::Map<String, serde_json::Value> = trace
+            .outputs
+            .iter()
+            .map(|o| (o.name.clone(), serde_json::json!(o.value)))
+            .collect();
+        let mut document = serde_json::json!({ "outputs": outputs });
+        if args.trace {
+            document["trace"] = serde_json::to_value(&trace).unwrap_or_default();
+        }
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&document).unwrap_or_default()
+        );
+    } else {
+        if args.trace {
+            print!("{}", describe(&trace));
+        }
+        for output in &trace.outputs {
+            println!("{} = {}", output.name, format_value(output.value));
+        }
+    }
+    OK
+}
+
+/// A readable account of a traced decision.
+fn describe(trace: &Trace) -> String {
+    let mut out = String::from("inputs:\n");
+    for input in &trace.inputs {
+        let note = if input.clamped {
+            format!(
+                "  (given {}, clamped to the universe)",
+                format_value(input.given)
+            )
+        } else {
+            String::new()
+        };
+        let _ = writeln!(out, "  {} = {}{note}", input.name, format_value(input.used));
+    }
+    for behaviour in &trace.behaviours {
+        let state = if behaviour.active {
+            "active"
+        } else {
+            "inactive"
+        };
+        let _ = writeln!(
+            out,
+            "behaviour {}: {state} (strongest rule {} , threshold {})",
+            behaviour.name,
+            format_value(behaviour.strongest),
+            format_value(behaviour.threshold)
+        );
+        let firing: Vec<String> = behaviour
+            .rules
+            .iter()
+            .filter(|r| r.strength >= 1e-3)
+            .map(|r| {
+                format!(
+                    "{}={}",
+                    r.label,
+                    format_value((r.strength * 1e4).round() / 1e4)
+                )
+            })
+            .collect();
+        let quiet = behaviour.rules.len() - firing.len();
+        let _ = writeln!(
+            out,
+            "  rules firing >= 0.001: {} ({quiet} below)",
+            if firing.is_empty() {
+                "none".into()
+            } else {
+                firing.join(" ")
+            }
+        );
+    }
+    for output in &trace.outputs {
+        let _ = writeln!(out, "fusion of {}:", output.name);
+        for stage in &output.stages {
+            let name = &trace.behaviours[stage.behaviour].name;
+            let what = match stage.outcome {
+                StageOutcome::Narrowed { max } => {
+                    format!("narrowed to its maximum {}", format_value(max))
+                }
+                StageOutcome::KeptAll { max } => {
+                    format!("at its maximum {} everywhere: kept all", format_value(max))
+                }
+                StageOutcome::ZeroOnRemaining => "zero on the remaining set: unchanged".into(),
+                StageOutcome::NotTakingPart => "not taking part".into(),
+                StageOutcome::AlreadyUnique => "one value already left".into(),
+            };
+            let intervals: Vec<String> = stage
+                .remaining
+                .iter()
+                .take(6)
+                .map(|[a, b]| {
+                    if a == b {
+                        format_value(*a)
+                    } else {
+                        format!("[{}, {}]", format_value(*a), format_value(*b))
+                    }
+                })
+                .collect();
+            let more = if stage.remaining.len() > 6 {
+                " ..."
+            } else {
+                ""
+            };
+            let _ = writeln!(
+                out,
+                "  {name}: {what}; {} points left: {}{more}",
+                stage.remaining_points,
+                intervals.join(" ")
+            );
+        }
+        let _ = writeln!(
+            out,
+            "  tie-break {:?}: {}",
+            output.tiebreak,
+            format_value(output.value)
+        );
+    }
+    out
+}
+
+fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
+    let source = match read_source(path) {
+        Ok(source) => source,
+        Err(code) => return code,
+    };
+    let names: Vec<String> = engine
+        .tables()
+        .inputs
+        .iter()
+        .map(|i| i.name.clone())
+        .collect();
+    let table = match super::table_input::parse(&source, &names) {
+        Ok(table) => table,
+        Err(diagnostics) => {
+            report(&source, &diagnostics);
+            return INPUT_ERRORS;
+        }
+    };
+    let outputs: Vec<String> = engine
+        .tables()
+        .outputs
+        .iter()
+        .map(|o| o.name.clone())
+        .collect();
+    let mut text = String::new();
+    let header: Vec<&str> = table
+        .columns
+        .iter()
+        .map(|&c| names[c].as_str())
+        .chain(outputs.iter().map(String::as_str))
+        .collect();
+    let _ = writeln!(text, "{}", header.join(","));
+    for row in &table.rows {
+        let decision = match engine.decide(row) {
+            Ok(decision) => decision,
+            Err(error) => {
+                eprintln!("error: {}: {error}", source.name);
+                return INPUT_ERRORS;
+            }
+        };
+        let cells: Vec<String> = table
+            .columns
+            .iter()
+            .map(|&c| format_value(row[c]))
+            .chain(decision.iter().map(|v| format_value(*v)))
+            .collect();
+        let _ = writeln!(text, "{}", cells.join(","));
+    }
+    print!("{text}");
+    OK
+}

@@ -1,0 +1,62 @@
+//! Reading rule files into the front end, with errors rendered for the user.
+
+use super::{INPUT_ERRORS, USAGE};
+use crate::compile::Tables;
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::ir::Controller;
+use crate::render::{render, summary};
+use crate::source::{SourceFile, Span};
+use std::path::Path;
+
+/// A file's text, or the exit code after reporting why it could not be had.
+/// A file that is not UTF-8 is reported as a diagnostic at its first bad byte.
+pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|error| {
+        eprintln!("error: cannot read `{name}`: {error}");
+        USAGE
+    })?;
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(SourceFile::new(name, text)),
+        Err(error) => {
+            let at = error.utf8_error().valid_up_to();
+            let lossy = String::from_utf8_lossy(error.as_bytes()).into_owned();
+            let file = SourceFile::new(name, lossy);
+            report(&file, &[Problem::NotUtf8.at(Span::new(at, at + 1))]);
+            Err(INPUT_ERRORS)
+        }
+    }
+}
+
+/// Prints diagnostics and their summary to stderr.
+pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
+    if diagnostics.is_empty() {
+        return;
+    }
+    eprint!("{}", render(file, diagnostics));
+    if let Some(line) = summary(file, diagnostics) {
+        eprintln!("{line}");
+    }
+}
+
+/// Reads, checks and compiles a rule file; reports and returns the exit code on failure.
+pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
+    let source = read_source(path)?;
+    match crate::frontend::build(&source) {
+        Ok((controller, tables)) => Ok((source, controller, tables)),
+        Err(diagnostics) => {
+            report(&source, &diagnostics);
+            Err(INPUT_ERRORS)
+        }
+    }
+}
+
+/// A value for text output: at most 10 decimals, trailing zeros trimmed.
+pub fn format_value(value: f64) -> String {
+    let text = format!("{value:.10}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    match text {
+        "-0" => "0".to_string(),
+        other => other.to_string(),
+    }
+}

@@ -1,0 +1,67 @@
+//! The command line: the only module that reads files, parses arguments and
+//! prints. Every command returns an exit code: 0 ok, 1 the input has errors,
+//! 2 usage or I/O error.
+
+mod check;
+mod default_job;
+mod dump;
+mod eval;
+mod files;
+mod table_input;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Exit codes, as documented in README.
+pub const OK: u8 = 0;
+pub const INPUT_ERRORS: u8 = 1;
+pub const USAGE: u8 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "bbfm",
+    version,
+    about = "Behaviour-based fuzzy navigation: rule language, compiler and engine"
+)]
+#[command(
+    after_help = "With no command, bbfm checks rules/bbfm.bbfm and evaluates it on examples/situations.csv."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check rule files and report every error (exit 0 clean, 1 errors, 2 I/O).
+    Check {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Evaluate one decision (--set) or one per CSV row (--csv).
+    Eval(eval::EvalArgs),
+    /// Print the IR of a rule file as JSON.
+    Ir { file: PathBuf },
+    /// Print the compiled lookup tables of a rule file as JSON.
+    Tables { file: PathBuf },
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) => {
+            let _ = error.print();
+            return ExitCode::from(if error.use_stderr() { USAGE } else { OK });
+        }
+    };
+    let code = match cli.command {
+        None => default_job::run(),
+        Some(Command::Check { files }) => check::run(&files),
+        Some(Command::Eval(args)) => eval::run(&args),
+        Some(Command::Ir { file }) => dump::ir(&file),
+        Some(Command::Tables { file }) => dump::tables(&file),
+    };
+    ExitCode::from(code)
+}

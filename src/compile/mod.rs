@@ -1,0 +1,233 @@
+//! Stage 4: IR -> lookup tables the engine runs on.
+//!
+//! Output terms are sampled once on their output grid; input terms stay
+//! analytic (inputs are continuous) in one flat list so that fuzzification is
+//! one pass; rules are grouped by consequent term so that inference costs one
+//! pass over the grid per term, with the max of its rules' strengths. The
+//! result serialises (`bbfm tables`) under a format version.
+
+use crate::ir::{self, Antecedent, Controller, Fusion};
+use crate::membership::Shape;
+use serde::Serialize;
+
+pub use crate::ir::TieBreak;
+
+/// Bumped whenever the serialised tables change incompatibly.
+pub const TABLES_VERSION: u32 = 1;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Tables {
+    pub version: u32,
+    pub inputs: Vec<Input>,
+    /// Every input term, input by input; `Input::first_term` indexes into it.
+    pub input_terms: Vec<Shape>,
+    pub outputs: Vec<Output>,
+    pub behaviours: Vec<Behaviour>,
+    /// Behaviour indices, most important first.
+    pub priority: Vec<usize>,
+    pub tolerance: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Input {
+    pub name: String,
+    pub min: f64,
+    pub max: f64,
+    pub first_term: usize,
+    pub term_names: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Output {
+    pub name: String,
+    pub grid: Vec<f64>,
+    /// The smallest distance between two grid values that counts as different,
+    /// for the magnitude tie-break.
+    pub resolution: f64,
+    pub term_names: Vec<String>,
+    /// `samples[term][j]`: the membership of grid point `j` in the term.
+    pub samples: Vec<Vec<f64>>,
+    pub tiebreak: TieBreak,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Behaviour {
+    pub name: String,
+    pub threshold: f64,
+    pub rules: Vec<Rule>,
+    /// One entry per output the behaviour concludes on.
+    pub outputs: Vec<OutputRules>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Rule {
+    pub label: String,
+    pub weight: f64,
+    pub condition: Condition,
+}
+
+/// A rule's antecedent over the flat input-term list.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Condition {
+    /// The minimum of these memberships (a table row; empty means 1).
+    AllOf(Vec<usize>),
+    /// Anything else, evaluated as a tree.
+    Expression(Node),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Node {
+    Term(usize),
+    Not(Box<Node>),
+    And(Vec<Node>),
+    Or(Vec<Node>),
+}
+
+/// The rules of one behaviour that conclude on one output, grouped by term.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OutputRules {
+    pub output: usize,
+    pub groups: Vec<TermGroup>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TermGroup {
+    pub term: usize,
+    pub rules: Vec<usize>,
+}
+
+/// Compiles a checked controller. The caller must not pass an IR with check
+/// errors: universes must be non-empty and steps positive.
+pub fn compile(controller: &Controller) -> Tables {
+    let mut input_terms = Vec::new();
+    let inputs = controller
+        .inputs
+        .iter()
+        .map(|v| {
+            let first_term = input_terms.len();
+            input_terms.extend(v.terms.iter().map(|t| t.shape));
+            Input {
+                name: v.name.clone(),
+                min: v.min,
+                max: v.max,
+                first_term,
+                term_names: v.terms.iter().map(|t| t.name.clone()).collect(),
+            }
+        })
+        .collect();
+    let Fusion::Lexicographic {
+        priority,
+        tolerance,
+        tiebreaks,
+        ..
+    } = &controller.fusion;
+    let outputs = controller
+        .outputs
+        .iter()
+        .zip(tiebreaks)
+        .map(|(v, tiebreak)| output(v, *tiebreak))
+        .collect();
+    let term_offset = |input: usize| -> usize {
+        controller.inputs[..input]
+            .iter()
+            .map(|v| v.terms.len())
+            .sum()
+    };
+    let behaviours = controller
+        .behaviours
+        .iter()
+        .map(|b| behaviour(b, controller.outputs.len(), &term_offset))
+        .collect();
+    Tables {
+        version: TABLES_VERSION,
+        inputs,
+        input_terms,
+        outputs,
+        behaviours,
+        priority: priority.clone(),
+        tolerance: *tolerance,
+    }
+}
+
+fn output(variable: &ir::Variable, tiebreak: TieBreak) -> Output {
+    let points = variable.grid_len();
+    Output {
+        name: variable.name.clone(),
+        grid: (0..points).map(|j| variable.grid_point(j)).collect(),
+        resolution: variable.step.unwrap_or(0.0) * 1e-6,
+        term_names: variable.terms.iter().map(|t| t.name.clone()).collect(),
+        samples: variable
+            .terms
+            .iter()
+            .map(|t| {
+                (0..points)
+                    .map(|j| variable.sampled_membership(t, j))
+                    .collect()
+            })
+            .collect(),
+        tiebreak,
+    }
+}
+
+fn behaviour(b: &ir::Behaviour, outputs: usize, term_offset: &dyn Fn(usize) -> usize) -> Behaviour {
+    let rules = b
+        .rules
+        .iter()
+        .map(|r| Rule {
+            label: r.label.clone(),
+            weight: r.weight,
+            condition: match r.antecedent.as_conjunction() {
+                Some(pairs) => {
+                    Condition::AllOf(pairs.iter().map(|(i, t)| term_offset(*i) + t).collect())
+                }
+                None => Condition::Expression(node(&r.antecedent, term_offset)),
+            },
+        })
+        .collect();
+    let output_rules = (0..outputs)
+        .filter_map(|output| {
+            let mut groups: Vec<TermGroup> = Vec::new();
+            for (index, rule) in b.rules.iter().enumerate() {
+                for c in rule.consequents.iter().filter(|c| c.output == output) {
+                    match groups.iter_mut().find(|g| g.term == c.term) {
+                        Some(group) => group.rules.push(index),
+                        None => groups.push(TermGroup {
+                            term: c.term,
+                            rules: vec![index],
+                        }),
+                    }
+                }
+            }
+            (!groups.is_empty()).then_some(OutputRules { output, groups })
+        })
+        .collect();
+    Behaviour {
+        name: b.name.clone(),
+        threshold: b.threshold,
+        rules,
+        outputs: output_rules,
+    }
+}
+
+fn node(antecedent: &Antecedent, term_offset: &dyn Fn(usize) -> usize) -> Node {
+    match antecedent {
+        Antecedent::Is { input, term } => Node::Term(term_offset(*input) + term),
+        Antecedent::Not(inner) => Node::Not(Box::new(node(inner, term_offset))),
+        Antecedent::And(parts) => Node::And(parts.iter().map(|p| node(p, term_offset)).collect()),
+        Antecedent::Or(parts) => Node::Or(parts.iter().map(|p| node(p, term_offset)).collect()),
+    }
+}
+
+impl Tables {
+    /// Bytes held by the lookup tables (grids, samples, terms), for size reports.
+    pub fn table_bytes(&self) -> usize {
+        let floats: usize = self
+            .outputs
+            .iter()
+            .map(|o| o.grid.len() + o.samples.iter().map(Vec::len).sum::<usize>())
+            .sum();
+        floats * std::mem::size_of::<f64>() + self.input_terms.len() * std::mem::size_of::<Shape>()
+    }
+}

@@ -1,0 +1,545 @@
+//! Diagnostics as data: a code, a span, a message, labels and a help line.
+//!
+//! Every stage returns its diagnostics instead of stopping at the first one;
+//! `render` draws them rustc-style. Which problems exist, and what they say,
+//! is decided in one place: [`Problem`].
+
+use crate::source::Span;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+/// One finding, ready to render.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    /// Stable code, e.g. `E0102`.
+    pub code: &'static str,
+    /// Stable kebab-case name, e.g. `unknown-term`.
+    pub name: &'static str,
+    pub message: String,
+    pub span: Span,
+    /// What the carets under `span` say.
+    pub label: String,
+    /// Further places, each with what it is (e.g. the first definition).
+    pub notes: Vec<(Span, String)>,
+    pub help: Option<String>,
+}
+
+impl Diagnostic {
+    pub fn with_note(mut self, span: Span, text: impl Into<String>) -> Self {
+        self.notes.push((span, text.into()));
+        self
+    }
+
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+}
+
+/// Every problem the front end (syntax, names, checks) can report.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Problem {
+    // Syntax and text.
+    Syntax {
+        expected: Vec<String>,
+        found: String,
+    },
+    NotUtf8,
+    TooDeep {
+        limit: usize,
+    },
+    // Names.
+    Duplicate {
+        what: &'static str,
+        name: String,
+    },
+    UnknownTerm {
+        term: String,
+        variable: String,
+        known: Vec<String>,
+    },
+    TermOfOtherVariable {
+        term: String,
+        variable: String,
+        owner: String,
+    },
+    UnknownVariable {
+        name: String,
+        role: &'static str,
+        known: Vec<String>,
+    },
+    WrongRole {
+        name: String,
+        expected: &'static str,
+        actual: &'static str,
+    },
+    UnknownTermSet {
+        name: String,
+        known: Vec<String>,
+    },
+    UnknownShape {
+        name: String,
+    },
+    ShapeArity {
+        shape: String,
+        parameters: Vec<&'static str>,
+        found: usize,
+    },
+    UnknownBehaviour {
+        name: String,
+        known: Vec<String>,
+    },
+    MissingFromPriority {
+        behaviour: String,
+    },
+    UnknownStrategy {
+        name: String,
+    },
+    UnknownTiebreak {
+        name: String,
+    },
+    MissingTiebreak {
+        output: String,
+    },
+    MissingFusion,
+    MissingPriority,
+    RepeatedColumn {
+        name: String,
+    },
+    RowCells {
+        side: &'static str,
+        expected: usize,
+        found: usize,
+    },
+    StepOnInput {
+        name: String,
+    },
+    MissingStep {
+        name: String,
+    },
+    RepeatedSetting {
+        setting: &'static str,
+    },
+    // Numbers.
+    NotFinite,
+    SigmaNotPositive {
+        sigma: f64,
+    },
+    ZeroSlope,
+    ParametersOutOfOrder {
+        shape: &'static str,
+        order: &'static str,
+    },
+    EmptyUniverse {
+        min: f64,
+        max: f64,
+    },
+    StepNotPositive {
+        step: f64,
+    },
+    TooManyPoints {
+        points: f64,
+    },
+    OutOfUnitRange {
+        setting: &'static str,
+        value: f64,
+    },
+    // Input data (CSV files of input values).
+    BadValue {
+        column: String,
+        text: String,
+    },
+    UnknownColumn {
+        name: String,
+        known: Vec<String>,
+    },
+    MissingColumns {
+        names: Vec<String>,
+    },
+    RowWidth {
+        expected: usize,
+        found: usize,
+    },
+}
+
+/// The tie-break names the language accepts.
+pub const TIEBREAKS: &[&str] = &["largest", "smallest", "smallest_magnitude", "middle"];
+
+/// The maximum number of points of an output grid.
+pub const MAX_GRID_POINTS: usize = 1_000_000;
+
+impl Problem {
+    /// The code and kebab-case name of this problem.
+    pub fn code(&self) -> (&'static str, &'static str) {
+        use Problem::*;
+        match self {
+            Syntax { .. } => ("E0001", "syntax-error"),
+            NotUtf8 => ("E0002", "not-utf8"),
+            TooDeep { .. } => ("E0003", "nesting-too-deep"),
+            Duplicate { .. } => ("E0101", "duplicate-name"),
+            UnknownTerm { .. } => ("E0102", "unknown-term"),
+            TermOfOtherVariable { .. } => ("E0103", "term-of-other-variable"),
+            UnknownVariable { .. } => ("E0104", "unknown-variable"),
+            WrongRole { .. } => ("E0105", "wrong-variable-role"),
+            UnknownTermSet { .. } => ("E0106", "unknown-term-set"),
+            UnknownShape { .. } => ("E0107", "unknown-shape"),
+            ShapeArity { .. } => ("E0108", "shape-arity"),
+            UnknownBehaviour { .. } => ("E0109", "unknown-behaviour"),
+            MissingFromPriority { .. } => ("E0110", "behaviour-missing-from-priority"),
+            UnknownStrategy { .. } => ("E0111", "unknown-fusion-strategy"),
+            UnknownTiebreak { .. } => ("E0112", "unknown-tiebreak"),
+            MissingTiebreak { .. } => ("E0113", "missing-tiebreak"),
+            MissingFusion => ("E0114", "missing-fusion"),
+            MissingPriority => ("E0115", "missing-priority"),
+            RepeatedColumn { .. } => ("E0116", "repeated-column"),
+            RowCells { .. } => ("E0117", "row-cell-count"),
+            StepOnInput { .. } => ("E0118", "step-on-input"),
+            MissingStep { .. } => ("E0119", "missing-step"),
+            RepeatedSetting { .. } => ("E0120", "repeated-setting"),
+            NotFinite => ("E0201", "number-not-finite"),
+            SigmaNotPositive { .. } => ("E0202", "sigma-not-positive"),
+            ZeroSlope => ("E0203", "zero-slope"),
+            ParametersOutOfOrder { .. } => ("E0204", "parameters-out-of-order"),
+            EmptyUniverse { .. } => ("E0205", "empty-universe"),
+            StepNotPositive { .. } => ("E0206", "step-not-positive"),
+            TooManyPoints { .. } => ("E0207", "too-many-grid-points"),
+            OutOfUnitRange { .. } => ("E0208", "setting-out-of-range"),
+            BadValue { .. } => ("E0301", "bad-input-value"),
+            UnknownColumn { .. } => ("E0302", "unknown-input-column"),
+            MissingColumns { .. } => ("E0303", "missing-input-columns"),
+            RowWidth { .. } => ("E0304", "row-width"),
+        }
+    }
+
+    /// The headline, the caret label and the help line.
+    fn texts(&self) -> (String, String, Option<String>) {
+        use Problem::*;
+        match self {
+            Syntax { expected, found } => (
+                format!("expected {}, found {found}", one_of(expected)),
+                format!("expected {}", one_of(expected)),
+                expected
+                    .iter()
+                    .any(|e| e == "`}`")
+                    .then(|| "if the block ends here, its closing `}` is missing".to_string()),
+            ),
+            NotUtf8 => (
+                "the file is not UTF-8 text".into(),
+                "this byte is not valid UTF-8".into(),
+                Some("rule files are plain UTF-8 text; is this the right file?".into()),
+            ),
+            TooDeep { limit } => (
+                format!("brackets nested more than {limit} deep"),
+                "too deep".into(),
+                Some("split the expression into simpler rules".into()),
+            ),
+            Duplicate { what, name } => (
+                format!("the {what} `{name}` is defined more than once"),
+                "defined again here".into(),
+                Some(format!(
+                    "rename or remove one of the two definitions of `{name}`"
+                )),
+            ),
+            UnknownTerm {
+                term,
+                variable,
+                known,
+            } => (
+                format!("unknown term `{term}` for `{variable}`"),
+                format!("`{variable}` has no term `{term}`"),
+                Some(
+                    match crate::suggest::closest(term, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!("the terms of `{variable}` are {}", list(known)),
+                    },
+                ),
+            ),
+            TermOfOtherVariable {
+                term,
+                variable,
+                owner,
+            } => (
+                format!("term `{term}` belongs to `{owner}`, not to `{variable}`"),
+                format!("not a term of `{variable}`"),
+                Some(format!(
+                    "use a term of `{variable}` here, or move this cell to the `{owner}` column"
+                )),
+            ),
+            UnknownVariable { name, role, known } => (
+                format!("unknown {role} variable `{name}`"),
+                "not declared".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None if known.is_empty() => {
+                            format!("declare it with `{role} {name} in [min, max] ...`")
+                        }
+                        None => format!("the {role} variables are {}", list(known)),
+                    },
+                ),
+            ),
+            WrongRole {
+                name,
+                expected,
+                actual,
+            } => (
+                format!("`{name}` is an {actual} variable, but an {expected} is needed here"),
+                format!("an {actual}"),
+                Some(format!(
+                    "conditions read inputs and conclusions set outputs; declare `{name}` as an {expected} or move it"
+                )),
+            ),
+            UnknownTermSet { name, known } => (
+                format!("unknown term set `{name}`"),
+                "no `terms` block has this name".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!("declare it with `terms {name} {{ ... }}`"),
+                    },
+                ),
+            ),
+            UnknownShape { name } => (
+                format!("unknown shape `{name}`"),
+                "not a membership function".into(),
+                Some(
+                    match crate::suggest::closest(
+                        name,
+                        crate::membership::SHAPES.iter().map(|(n, _)| *n),
+                    ) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "the shapes are {}",
+                            list(
+                                &crate::membership::SHAPES
+                                    .iter()
+                                    .map(|(n, _)| n.to_string())
+                                    .collect::<Vec<_>>()
+                            )
+                        ),
+                    },
+                ),
+            ),
+            ShapeArity {
+                shape,
+                parameters,
+                found,
+            } => (
+                format!(
+                    "`{shape}` takes {} parameter{}, found {found}",
+                    parameters.len(),
+                    if parameters.len() == 1 { "" } else { "s" }
+                ),
+                format!("{found} given"),
+                Some(format!("write `{shape}({})`", parameters.join(", "))),
+            ),
+            UnknownBehaviour { name, known } => (
+                format!("unknown behaviour `{name}`"),
+                "no behaviour has this name".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!("the behaviours are {}", list(known)),
+                    },
+                ),
+            ),
+            MissingFromPriority { behaviour } => (
+                format!("behaviour `{behaviour}` is missing from the priority order"),
+                "every behaviour must have a rank".into(),
+                Some(format!("add `{behaviour}` to the `priority` line")),
+            ),
+            UnknownStrategy { name } => (
+                format!("unknown fusion strategy `{name}`"),
+                "not a fusion strategy".into(),
+                Some("the strategy is `lexicographic` (eqs. 14-17 of the paper)".into()),
+            ),
+            UnknownTiebreak { name } => (
+                format!("unknown tie-break `{name}`"),
+                "not a tie-break".into(),
+                Some(
+                    match crate::suggest::closest(name, TIEBREAKS.iter().copied()) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "the tie-breaks are {}",
+                            list(&TIEBREAKS.iter().map(|t| t.to_string()).collect::<Vec<_>>())
+                        ),
+                    },
+                ),
+            ),
+            MissingTiebreak { output } => (
+                format!("no tie-break for output `{output}`"),
+                "in this fusion block".into(),
+                Some(format!("add e.g. `tiebreak {output} largest`")),
+            ),
+            MissingFusion => (
+                "the file has behaviours but no `fusion` block".into(),
+                "this behaviour's output is never fused".into(),
+                Some("add `fusion lexicographic { priority ...  tiebreak ... }`".into()),
+            ),
+            MissingPriority => (
+                "the fusion block has no `priority` order".into(),
+                "needs `priority a > b > ...`".into(),
+                Some("list every behaviour, most important first".into()),
+            ),
+            RepeatedColumn { name } => (
+                format!("`{name}` appears twice among the columns"),
+                "repeated".into(),
+                Some("each variable gets one column".into()),
+            ),
+            RowCells {
+                side,
+                expected,
+                found,
+            } => (
+                format!(
+                    "this row has {found} {side} cell{}, the table has {expected} {side} column{}",
+                    if *found == 1 { "" } else { "s" },
+                    if *expected == 1 { "" } else { "s" }
+                ),
+                format!("{found} cell{}", if *found == 1 { "" } else { "s" }),
+                Some(format!("write one term or `-` per {side} column")),
+            ),
+            StepOnInput { name } => (
+                format!("input `{name}` has a step"),
+                "inputs are continuous".into(),
+                Some("remove the step, or declare the variable as an `output`".into()),
+            ),
+            MissingStep { name } => (
+                format!("output `{name}` has no step"),
+                "the engine needs a discrete domain".into(),
+                Some("add e.g. `step 0.01` after the universe".into()),
+            ),
+            RepeatedSetting { setting } => (
+                format!("`{setting}` is set more than once"),
+                "set again here".into(),
+                Some("keep one".into()),
+            ),
+            NotFinite => (
+                "this number is not finite".into(),
+                "NaN or infinite".into(),
+                Some("write a finite number".into()),
+            ),
+            SigmaNotPositive { sigma } => (
+                format!("gaussian sigma must be positive, found {sigma}"),
+                "sigma".into(),
+                Some("sigma is the width of the bell: use a value above 0".into()),
+            ),
+            ZeroSlope => (
+                "sigmoid slope is 0, so the term is 0.5 everywhere".into(),
+                "slope".into(),
+                Some("a positive slope rises, a negative one falls".into()),
+            ),
+            ParametersOutOfOrder { shape, order } => (
+                format!("the parameters of `{shape}` are out of order"),
+                format!("needs {order}"),
+                Some(format!("reorder the parameters so that {order}")),
+            ),
+            EmptyUniverse { min, max } => (
+                format!("the universe [{min}, {max}] is empty"),
+                "min must be below max".into(),
+                Some("write `[min, max]` with min < max".into()),
+            ),
+            StepNotPositive { step } => (
+                format!("step must be positive, found {step}"),
+                "step".into(),
+                Some("use e.g. `step 0.01`".into()),
+            ),
+            TooManyPoints { points } => (
+                format!("this step gives {points:.0} grid points, more than {MAX_GRID_POINTS}"),
+                "step too small".into(),
+                Some("use a larger step".into()),
+            ),
+            OutOfUnitRange { setting, value } => (
+                format!("`{setting}` must lie in [0, 1], found {value}"),
+                "out of range".into(),
+                Some(format!("{setting} is a membership degree")),
+            ),
+            BadValue { column, text } => (
+                format!("`{text}` is not a number (column `{column}`)"),
+                if text.eq_ignore_ascii_case("nan") {
+                    "NaN is not a valid input".into()
+                } else {
+                    "not a number".into()
+                },
+                Some("write a decimal number such as `0.5` or `-1e-3`".into()),
+            ),
+            UnknownColumn { name, known } => (
+                format!("`{name}` is not an input of the controller"),
+                "unknown column".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!("the inputs are {}", list(known)),
+                    },
+                ),
+            ),
+            MissingColumns { names } => (
+                format!(
+                    "no column for input{} {}",
+                    if names.len() == 1 { "" } else { "s" },
+                    list(names)
+                ),
+                "in this header".into(),
+                Some("add one column per input; the header names the inputs".into()),
+            ),
+            RowWidth { expected, found } => (
+                format!("this row has {found} fields, the header has {expected}"),
+                "here".into(),
+                Some("give one value per header column".into()),
+            ),
+        }
+    }
+
+    /// This problem as an error at `span`.
+    pub fn at(self, span: Span) -> Diagnostic {
+        let (code, name) = self.code();
+        let (message, label, help) = self.texts();
+        Diagnostic {
+            severity: Severity::Error,
+            code,
+            name,
+            message,
+            span,
+            label,
+            notes: Vec::new(),
+            help,
+        }
+    }
+}
+
+fn one_of(items: &[String]) -> String {
+    match items {
+        [] => "something else".into(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+fn list(items: &[String]) -> String {
+    let quoted: Vec<String> = items.iter().map(|i| format!("`{i}`")).collect();
+    if quoted.is_empty() {
+        "none".into()
+    } else {
+        quoted.join(", ")
+    }
+}
+
+/// Sorts diagnostics by position so output is stable and reads top to bottom,
+/// and drops repeats (a shared term set is checked once per variable using it).
+pub fn sort(diagnostics: &mut Vec<Diagnostic>) {
+    diagnostics.sort_by_key(|d| (d.span.start, d.span.end, d.code));
+    diagnostics.dedup_by(|a, b| a.code == b.code && a.span == b.span && a.message == b.message);
+}
+
+pub use crate::render::render;
+
+/// Whether any of these is an error.
+pub fn has_errors(diagnostics: &[Diagnostic]) -> bool {
+    diagnostics.iter().any(Diagnostic::is_error)
+}

@@ -1,0 +1,219 @@
+//! Stage 5: the engine. Fuzzification, max-min inference per behaviour
+//! (eqs. 9-13) and lexicographic fusion per output (eqs. 14-17), on compiled
+//! tables. It knows nothing of text, files or the IR.
+//!
+//! `Engine::decide` allocates nothing: every buffer lives in the engine and is
+//! sized when it is built. `Engine::decide_traced` also returns a [`Trace`].
+
+mod fusion;
+mod trace;
+
+pub use fusion::select;
+pub use trace::{BehaviourTrace, InputTrace, OutputTrace, RuleTrace, Stage, StageOutcome, Trace};
+
+use crate::compile::{Condition, Node, Tables};
+use std::sync::Arc;
+
+/// Why a set of input values cannot be decided on.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InputError {
+    WrongCount { expected: usize, found: usize },
+    NotANumber { input: String },
+}
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            InputError::WrongCount { expected, found } => {
+                write!(f, "expected {expected} input values, found {found}")
+            }
+            InputError::NotANumber { input } => write!(f, "input `{input}` is NaN"),
+        }
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// A compiled controller with the buffers one decision needs.
+#[derive(Debug, Clone)]
+pub struct Engine {
+    tables: Arc<Tables>,
+    /// Input values after clamping to their universes.
+    used: Vec<f64>,
+    /// Membership of each input in each of its terms (flat, like `Tables::input_terms`).
+    memberships: Vec<f64>,
+    /// Rule strengths, behaviour by behaviour; `rule_offset[b]` is where `b` starts.
+    strengths: Vec<f64>,
+    rule_offset: Vec<usize>,
+    max_strength: Vec<f64>,
+    active: Vec<bool>,
+    /// `mu[b * outputs + o]`: behaviour `b`'s aggregated set over output `o`'s
+    /// grid, empty when `b` does not conclude on `o`.
+    mu: Vec<Vec<f64>>,
+    remaining: Vec<u32>,
+    decision: Vec<f64>,
+}
+
+impl Engine {
+    pub fn new(tables: impl Into<Arc<Tables>>) -> Engine {
+        let tables: Arc<Tables> = tables.into();
+        let outputs = tables.outputs.len();
+        let mut rule_offset = Vec::with_capacity(tables.behaviours.len());
+        let mut rules = 0;
+        for b in &tables.behaviours {
+            rule_offset.push(rules);
+            rules += b.rules.len();
+        }
+        let mut mu = vec![Vec::new(); tables.behaviours.len() * outputs];
+        for (index, b) in tables.behaviours.iter().enumerate() {
+            for o in &b.outputs {
+                mu[index * outputs + o.output] = vec![0.0; tables.outputs[o.output].grid.len()];
+            }
+        }
+        let widest = tables
+            .outputs
+            .iter()
+            .map(|o| o.grid.len())
+            .max()
+            .unwrap_or(0);
+        Engine {
+            used: vec![0.0; tables.inputs.len()],
+            memberships: vec![0.0; tables.input_terms.len()],
+            strengths: vec![0.0; rules],
+            rule_offset,
+            max_strength: vec![0.0; tables.behaviours.len()],
+            active: vec![false; tables.behaviours.len()],
+            mu,
+            remaining: Vec::with_capacity(widest),
+            decision: vec![0.0; outputs],
+            tables,
+        }
+    }
+
+    pub fn tables(&self) -> &Tables {
+        &self.tables
+    }
+
+    /// One decision: the value of every output, in output order.
+    pub fn decide(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
+        self.infer(inputs)?;
+        for output in 0..self.tables.outputs.len() {
+            self.decision[output] = self.fuse(output, None);
+        }
+        Ok(&self.decision)
+    }
+
+    /// One decision with everything that led to it.
+    pub fn decide_traced(&mut self, inputs: &[f64]) -> Result<Trace, InputError> {
+        self.infer(inputs)?;
+        let mut outputs = Vec::with_capacity(self.tables.outputs.len());
+        for output in 0..self.tables.outputs.len() {
+            let mut stages = Vec::new();
+            let value = self.fuse(output, Some(&mut stages));
+            self.decision[output] = value;
+            outputs.push((value, stages));
+        }
+        Ok(trace::build(self, inputs, outputs))
+    }
+
+    /// Fuzzification and inference: fills memberships, strengths and mu.
+    fn infer(&mut self, inputs: &[f64]) -> Result<(), InputError> {
+        let tables = &*self.tables;
+        if inputs.len() != tables.inputs.len() {
+            return Err(InputError::WrongCount {
+                expected: tables.inputs.len(),
+                found: inputs.len(),
+            });
+        }
+        for (index, (input, &value)) in tables.inputs.iter().zip(inputs).enumerate() {
+            if value.is_nan() {
+                return Err(InputError::NotANumber {
+                    input: input.name.clone(),
+                });
+            }
+            let x = value.clamp(input.min, input.max);
+            self.used[index] = x;
+            let terms = input.first_term..input.first_term + input.term_names.len();
+            for t in terms {
+                self.memberships[t] = tables.input_terms[t].membership(x);
+            }
+        }
+        let outputs = tables.outputs.len();
+        for (b, behaviour) in tables.behaviours.iter().enumerate() {
+            let strengths = &mut self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
+            let mut strongest = 0.0f64;
+            for (strength, rule) in strengths.iter_mut().zip(&behaviour.rules) {
+                *strength = rule.weight * condition(&rule.condition, &self.memberships);
+                strongest = strongest.max(*strength);
+            }
+            self.max_strength[b] = strongest;
+            self.active[b] = strongest >= behaviour.threshold;
+            for rules in &behaviour.outputs {
+                let mu = &mut self.mu[b * outputs + rules.output];
+                mu.fill(0.0);
+                let samples = &tables.outputs[rules.output].samples;
+                for group in &rules.groups {
+                    let h = group
+                        .rules
+                        .iter()
+                        .map(|&r| strengths[r])
+                        .fold(0.0, f64::max);
+                    if h <= 0.0 {
+                        continue;
+                    }
+                    // Eq. (9) clipped, eq. (10) aggregated: mu = max(mu, min(H, mu_B)).
+                    for (m, &s) in mu.iter_mut().zip(&samples[group.term]) {
+                        *m = m.max(s.min(h));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Lexicographic selection for one output over the behaviours in priority order.
+    fn fuse(&mut self, output: usize, stages: Option<&mut Vec<Stage>>) -> f64 {
+        let tables = &*self.tables;
+        let outputs = tables.outputs.len();
+        let objectives = tables.priority.iter().map(|&b| {
+            let mu = &self.mu[b * outputs + output];
+            (
+                b,
+                (self.active[b] && !mu.is_empty()).then_some(mu.as_slice()),
+            )
+        });
+        select(
+            &tables.outputs[output],
+            objectives,
+            tables.tolerance,
+            &mut self.remaining,
+            stages,
+        )
+    }
+}
+
+/// The truth degree of a rule's condition.
+fn condition(condition: &Condition, memberships: &[f64]) -> f64 {
+    match condition {
+        Condition::AllOf(terms) => terms.iter().map(|&t| memberships[t]).fold(1.0, f64::min),
+        Condition::Expression(node) => evaluate(node, memberships),
+    }
+}
+
+fn evaluate(node: &Node, memberships: &[f64]) -> f64 {
+    match node {
+        Node::Term(t) => memberships[*t],
+        Node::Not(inner) => 1.0 - evaluate(inner, memberships),
+        Node::And(parts) => parts
+            .iter()
+            .map(|p| evaluate(p, memberships))
+            .fold(1.0, f64::min),
+        Node::Or(parts) => parts
+            .iter()
+            .map(|p| evaluate(p, memberships))
+            .fold(0.0, f64::max),
+    }
+}
+
+#[cfg(test)]
+mod tests;

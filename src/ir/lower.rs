@@ -1,0 +1,811 @@
+//! Syntax tree -> IR: resolves every name, reports what does not resolve, and
+//! keeps going so that every such error of a file comes out in one run.
+//!
+//! Something that failed to lower (a term with an unknown shape, a variable
+//! whose term set is unknown) is remembered as "poisoned": later references to
+//! it are skipped silently instead of producing a cascade of follow-on errors.
+
+use super::*;
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::membership::ShapeError;
+use crate::syntax::ast;
+use std::collections::{HashMap, HashSet};
+
+/// Lowers a parsed file to the IR, with one diagnostic per unresolved name.
+pub fn lower(file: &ast::File) -> (Controller, Vec<Diagnostic>) {
+    let mut lowering = Lowering::default();
+    let controller = lowering.file(file);
+    (controller, lowering.diagnostics)
+}
+
+/// A lowered term set: the terms that lowered and the names of those that did not.
+#[derive(Default, Clone)]
+struct LoweredTerms {
+    terms: Vec<Term>,
+    poisoned: HashSet<String>,
+}
+
+#[derive(Default)]
+struct Lowering {
+    diagnostics: Vec<Diagnostic>,
+    /// Names of items that did not parse: references to them are not reported.
+    broken: HashSet<(String, String)>,
+    /// Per input, then per output: names of terms that failed to lower, or
+    /// `None` when the whole term list failed (an unknown term set).
+    poisoned_inputs: Vec<Option<HashSet<String>>>,
+    poisoned_outputs: Vec<Option<HashSet<String>>>,
+}
+
+/// Where the first definition of each name of one kind was, to report duplicates.
+struct Seen<'a> {
+    what: &'static str,
+    first: HashMap<&'a str, crate::source::Span>,
+}
+
+impl<'a> Seen<'a> {
+    fn new(what: &'static str) -> Self {
+        Seen {
+            what,
+            first: HashMap::new(),
+        }
+    }
+
+    /// Records `name`; returns false (and reports) if it was seen before.
+    fn insert(&mut self, name: &'a ast::Name, diagnostics: &mut Vec<Diagnostic>) -> bool {
+        if let Some(first) = self.first.get(name.text.as_str()) {
+            diagnostics.push(
+                Problem::Duplicate {
+                    what: self.what,
+                    name: name.text.clone(),
+                }
+                .at(name.span)
+                .with_note(*first, "first defined here"),
+            );
+            false
+        } else {
+            self.first.insert(&name.text, name.span);
+            true
+        }
+    }
+}
+
+impl Lowering {
+    fn error(&mut self, diagnostic: Diagnostic) {
+        self.diagnostics.push(diagnostic);
+    }
+
+    /// A number's value, reporting NaN and infinities.
+    fn number(&mut self, number: &ast::Number) -> f64 {
+        if !number.value.is_finite() {
+            self.error(Problem::NotFinite.at(number.span));
+        }
+        number.value
+    }
+
+    fn is_broken(&self, keyword: &str, name: &str) -> bool {
+        self.broken
+            .contains(&(keyword.to_string(), name.to_string()))
+    }
+
+    fn file(&mut self, file: &ast::File) -> Controller {
+        self.broken = file
+            .broken
+            .iter()
+            .map(|b| (b.keyword.clone(), b.name.clone()))
+            .collect();
+        let broken_fusion = file.broken.iter().any(|b| b.keyword == "fusion");
+        let mut set_names = Seen::new("term set");
+        let mut term_sets: HashMap<&str, LoweredTerms> = HashMap::new();
+        for item in &file.items {
+            if let ast::Item::TermSet(set) = item
+                && set_names.insert(&set.name, &mut self.diagnostics)
+            {
+                let lowered = self.terms(&set.terms);
+                term_sets.insert(&set.name.text, lowered);
+            }
+        }
+
+        let mut variable_names = Seen::new("variable");
+        let mut inputs = Vec::new();
+        let mut outputs = Vec::new();
+        for item in &file.items {
+            let ast::Item::Variable(decl) = item else {
+                continue;
+            };
+            if !variable_names.insert(&decl.name, &mut self.diagnostics) {
+                continue;
+            }
+            let (variable, poisoned) = self.variable(decl, &term_sets);
+            match decl.role {
+                ast::Role::Input => {
+                    inputs.push(variable);
+                    self.poisoned_inputs.push(poisoned);
+                }
+                ast::Role::Output => {
+                    outputs.push(variable);
+                    self.poisoned_outputs.push(poisoned);
+                }
+            }
+        }
+
+        let mut behaviour_names = Seen::new("behaviour");
+        let mut behaviours = Vec::new();
+        let mut behaviour_spans = Vec::new();
+        for item in &file.items {
+            let ast::Item::Behaviour(b) = item else {
+                continue;
+            };
+            if behaviour_names.insert(&b.name, &mut self.diagnostics) {
+                behaviours.push(self.behaviour(b, &inputs, &outputs));
+                behaviour_spans.push(b.name.span);
+            }
+        }
+
+        let fusions: Vec<&ast::Fusion> = file
+            .items
+            .iter()
+            .filter_map(|item| match item {
+                ast::Item::Fusion(f) => Some(f),
+                _ => None,
+            })
+            .collect();
+        for extra in fusions.iter().skip(1) {
+            self.error(
+                Problem::Duplicate {
+                    what: "fusion block",
+                    name: extra.strategy.text.clone(),
+                }
+                .at(extra.strategy.span)
+                .with_note(fusions[0].strategy.span, "first defined here"),
+            );
+        }
+        let fusion = match fusions.first() {
+            Some(f) => self.fusion(f, &behaviours, &outputs),
+            None => {
+                if let Some(first) = behaviour_spans.first().filter(|_| !broken_fusion) {
+                    self.error(Problem::MissingFusion.at(*first));
+                }
+                Fusion::Lexicographic {
+                    priority: (0..behaviours.len()).collect(),
+                    tolerance: 0.0,
+                    tiebreaks: vec![TieBreak::Largest; outputs.len()],
+                    tolerance_span: Default::default(),
+                }
+            }
+        };
+
+        Controller {
+            version: IR_VERSION,
+            inputs,
+            outputs,
+            behaviours,
+            fusion,
+        }
+    }
+
+    fn terms(&mut self, defs: &[ast::TermDef]) -> LoweredTerms {
+        let mut names = Seen::new("term");
+        let mut lowered = LoweredTerms::default();
+        for def in defs {
+            if !names.insert(&def.name, &mut self.diagnostics) {
+                continue;
+            }
+            let args: Vec<f64> = def.args.iter().map(|a| self.number(a)).collect();
+            match Shape::from_call(&def.shape.text, &args) {
+                Ok(shape) => lowered.terms.push(Term {
+                    name: def.name.text.clone(),
+                    shape,
+                    span: def.name.span,
+                    args_span: def.args_span,
+                    param_spans: def.args.iter().map(|a| a.span).collect(),
+                }),
+                Err(ShapeError::Unknown) => {
+                    self.error(
+                        Problem::UnknownShape {
+                            name: def.shape.text.clone(),
+                        }
+                        .at(def.shape.span),
+                    );
+                    lowered.poisoned.insert(def.name.text.clone());
+                }
+                Err(ShapeError::Arity { .. }) => {
+                    let parameters = crate::membership::SHAPES
+                        .iter()
+                        .find(|(n, _)| *n == def.shape.text)
+                        .map(|(_, p)| p.to_vec())
+                        .unwrap_or_default();
+                    self.error(
+                        Problem::ShapeArity {
+                            shape: def.shape.text.clone(),
+                            parameters,
+                            found: args.len(),
+                        }
+                        .at(def.args_span),
+                    );
+                    lowered.poisoned.insert(def.name.text.clone());
+                }
+            }
+        }
+        lowered
+    }
+
+    fn variable(
+        &mut self,
+        decl: &ast::Variable,
+        term_sets: &HashMap<&str, LoweredTerms>,
+    ) -> (Variable, Option<HashSet<String>>) {
+        let min = self.number(&decl.min);
+        let max = self.number(&decl.max);
+        let step = decl.step.as_ref().map(|s| self.number(s));
+        match (decl.role, &decl.step) {
+            (ast::Role::Input, Some(s)) => self.error(
+                Problem::StepOnInput {
+                    name: decl.name.text.clone(),
+                }
+                .at(s.span),
+            ),
+            (ast::Role::Output, None) => self.error(
+                Problem::MissingStep {
+                    name: decl.name.text.clone(),
+                }
+                .at(decl.universe_span),
+            ),
+            _ => {}
+        }
+        let (term_set, lowered) = match &decl.terms {
+            ast::TermSource::Uses(set) => match term_sets.get(set.text.as_str()) {
+                Some(lowered) => (Some(set.text.clone()), Some(lowered.clone())),
+                None if self.is_broken("terms", &set.text) => (None, None),
+                None => {
+                    let mut known = term_sets.keys().map(|k| k.to_string()).collect::<Vec<_>>();
+                    known.sort();
+                    self.error(
+                        Problem::UnknownTermSet {
+                            name: set.text.clone(),
+                            known,
+                        }
+                        .at(set.span),
+                    );
+                    (None, None)
+                }
+            },
+            ast::TermSource::Inline(defs) => (None, Some(self.terms(defs))),
+        };
+        let (terms, poisoned) = match lowered {
+            Some(l) => (l.terms, Some(l.poisoned)),
+            None => (Vec::new(), None),
+        };
+        let variable = Variable {
+            name: decl.name.text.clone(),
+            min,
+            max,
+            step: if decl.role == ast::Role::Output {
+                step
+            } else {
+                None
+            },
+            term_set,
+            terms,
+            span: decl.name.span,
+            universe_span: decl.universe_span,
+            step_span: decl.step.map(|s| s.span).unwrap_or(decl.universe_span),
+        };
+        (variable, poisoned)
+    }
+
+    fn behaviour(
+        &mut self,
+        b: &ast::Behaviour,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Behaviour {
+        let mut threshold = 0.0;
+        let mut threshold_span = b.name.span;
+        let mut threshold_seen = false;
+        let mut rules = Vec::new();
+        let mut rule_spans: Vec<(String, crate::source::Span)> = Vec::new();
+        for statement in &b.statements {
+            match statement {
+                ast::BehaviourStatement::Threshold { value, span } => {
+                    if threshold_seen {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "threshold",
+                            }
+                            .at(*span),
+                        );
+                    }
+                    threshold_seen = true;
+                    threshold = self.number(value);
+                    threshold_span = value.span;
+                }
+                ast::BehaviourStatement::Table(table) => {
+                    self.table(table, inputs, outputs, &mut rules, &mut rule_spans);
+                }
+                ast::BehaviourStatement::Rule(rule) => {
+                    let label = self.label(&rule.label, rule_spans.len());
+                    if let Some(lowered) = self.rule_statement(rule, label.clone(), inputs, outputs)
+                    {
+                        rules.push(lowered);
+                    }
+                    rule_spans.push((
+                        label,
+                        rule.label.as_ref().map(|l| l.span).unwrap_or(rule.span),
+                    ));
+                }
+            }
+        }
+        self.duplicate_labels(&rule_spans);
+        Behaviour {
+            name: b.name.text.clone(),
+            threshold,
+            operators: Operators::default(),
+            rules,
+            span: b.name.span,
+            threshold_span,
+        }
+    }
+
+    /// A rule's label: as written, or `#N` for the N-th rule of the behaviour.
+    fn label(&self, written: &Option<ast::Name>, position: usize) -> String {
+        written
+            .as_ref()
+            .map(|l| l.text.clone())
+            .unwrap_or_else(|| format!("#{}", position + 1))
+    }
+
+    fn duplicate_labels(&mut self, labels: &[(String, crate::source::Span)]) {
+        let mut first: HashMap<&str, crate::source::Span> = HashMap::new();
+        for (label, span) in labels {
+            if let Some(earlier) = first.get(label.as_str()) {
+                self.error(
+                    Problem::Duplicate {
+                        what: "rule label",
+                        name: label.clone(),
+                    }
+                    .at(*span)
+                    .with_note(*earlier, "first defined here"),
+                );
+            } else {
+                first.insert(label, *span);
+            }
+        }
+    }
+
+    /// Resolves a table's columns: `Some(index)` per column that resolved.
+    fn columns(
+        &mut self,
+        names: &[ast::Name],
+        role: ast::Role,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Vec<Option<usize>> {
+        let (own, other, role_word, other_word) = match role {
+            ast::Role::Input => (inputs, outputs, "input", "output"),
+            ast::Role::Output => (outputs, inputs, "output", "input"),
+        };
+        let mut seen = HashSet::new();
+        names
+            .iter()
+            .map(|name| {
+                if !seen.insert(name.text.as_str()) {
+                    self.error(
+                        Problem::RepeatedColumn {
+                            name: name.text.clone(),
+                        }
+                        .at(name.span),
+                    );
+                    return None;
+                }
+                if let Some(index) = own.iter().position(|v| v.name == name.text) {
+                    return Some(index);
+                }
+                if self.is_broken("input", &name.text) || self.is_broken("output", &name.text) {
+                    return None;
+                }
+                if other.iter().any(|v| v.name == name.text) {
+                    self.error(
+                        Problem::WrongRole {
+                            name: name.text.clone(),
+                            expected: role_word,
+                            actual: other_word,
+                        }
+                        .at(name.span),
+                    );
+                } else {
+                    self.error(
+                        Problem::UnknownVariable {
+                            name: name.text.clone(),
+                            role: role_word,
+                            // Variables already in this table are not what was meant.
+                            known: own
+                                .iter()
+                                .filter(|v| !names.iter().any(|n| n.text == v.name))
+                                .map(|v| v.name.clone())
+                                .collect(),
+                        }
+                        .at(name.span),
+                    );
+                }
+                None
+            })
+            .collect()
+    }
+
+    fn table(
+        &mut self,
+        table: &ast::Table,
+        inputs: &[Variable],
+        outputs: &[Variable],
+        rules: &mut Vec<Rule>,
+        labels: &mut Vec<(String, crate::source::Span)>,
+    ) {
+        let input_columns = self.columns(&table.inputs, ast::Role::Input, inputs, outputs);
+        let output_columns = self.columns(&table.outputs, ast::Role::Output, inputs, outputs);
+        for row in &table.rows {
+            let label = self.label(&row.label, labels.len());
+            labels.push((
+                label.clone(),
+                row.label.as_ref().map(|l| l.span).unwrap_or(row.span),
+            ));
+            let mut ok = true;
+            for (side, cells, columns, side_span) in [
+                (
+                    "condition",
+                    &row.conditions,
+                    &input_columns,
+                    row.conditions_span,
+                ),
+                (
+                    "conclusion",
+                    &row.conclusions,
+                    &output_columns,
+                    row.conclusions_span,
+                ),
+            ] {
+                if cells.len() != columns.len() {
+                    self.error(
+                        Problem::RowCells {
+                            side,
+                            expected: columns.len(),
+                            found: cells.len(),
+                        }
+                        .at(side_span),
+                    );
+                    ok = false;
+                }
+            }
+            if !ok {
+                continue;
+            }
+            let mut conditions = Vec::new();
+            for (cell, column) in row.conditions.iter().zip(&input_columns) {
+                match (cell, column) {
+                    (ast::Cell::Term(term), Some(input)) => {
+                        match self.term_ref(term, *input, ast::Role::Input, inputs, outputs) {
+                            Some(t) => conditions.push(Antecedent::Is {
+                                input: *input,
+                                term: t,
+                            }),
+                            None => ok = false,
+                        }
+                    }
+                    (ast::Cell::Term(_), None) => ok = false,
+                    (ast::Cell::DontCare(_), _) => {}
+                }
+            }
+            let mut consequents = Vec::new();
+            for (cell, column) in row.conclusions.iter().zip(&output_columns) {
+                match (cell, column) {
+                    (ast::Cell::Term(term), Some(output)) => {
+                        match self.term_ref(term, *output, ast::Role::Output, inputs, outputs) {
+                            Some(t) => consequents.push(Consequent {
+                                output: *output,
+                                term: t,
+                            }),
+                            None => ok = false,
+                        }
+                    }
+                    (ast::Cell::Term(_), None) => ok = false,
+                    (ast::Cell::DontCare(_), _) => {}
+                }
+            }
+            if ok {
+                rules.push(Rule {
+                    label,
+                    antecedent: Antecedent::And(conditions),
+                    consequents,
+                    weight: 1.0,
+                    span: row.span,
+                    weight_span: row.span,
+                });
+            }
+        }
+    }
+
+    /// Resolves `term` as a term of variable `index` of the given role.
+    fn term_ref(
+        &mut self,
+        term: &ast::Name,
+        index: usize,
+        role: ast::Role,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Option<usize> {
+        let (variable, poisoned) = match role {
+            ast::Role::Input => (&inputs[index], &self.poisoned_inputs[index]),
+            ast::Role::Output => (&outputs[index], &self.poisoned_outputs[index]),
+        };
+        if let Some(t) = variable.term_index(&term.text) {
+            return Some(t);
+        }
+        match poisoned {
+            // The variable's terms already failed to lower: stay quiet.
+            None => return None,
+            Some(names) if names.contains(&term.text) => return None,
+            Some(_) => {}
+        }
+        let owner = inputs
+            .iter()
+            .chain(outputs)
+            .find(|v| v.name != variable.name && v.term_index(&term.text).is_some());
+        let near_miss =
+            crate::suggest::closest(&term.text, variable.terms.iter().map(|t| t.name.as_str()));
+        let problem = match owner {
+            Some(owner) if near_miss.is_none() => Problem::TermOfOtherVariable {
+                term: term.text.clone(),
+                variable: variable.name.clone(),
+                owner: owner.name.clone(),
+            },
+            _ => Problem::UnknownTerm {
+                term: term.text.clone(),
+                variable: variable.name.clone(),
+                known: variable.terms.iter().map(|t| t.name.clone()).collect(),
+            },
+        };
+        self.error(problem.at(term.span));
+        None
+    }
+
+    fn variable_ref(
+        &mut self,
+        name: &ast::Name,
+        role: ast::Role,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Option<usize> {
+        self.columns(std::slice::from_ref(name), role, inputs, outputs)[0]
+    }
+
+    fn rule_statement(
+        &mut self,
+        rule: &ast::RuleStatement,
+        label: String,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Option<Rule> {
+        let antecedent = self.expr(&rule.antecedent, inputs, outputs);
+        let mut consequents = Vec::new();
+        let mut ok = antecedent.is_some();
+        let mut seen = HashSet::new();
+        for (variable, term) in &rule.consequents {
+            let Some(output) = self.variable_ref(variable, ast::Role::Output, inputs, outputs)
+            else {
+                ok = false;
+                continue;
+            };
+            if !seen.insert(output) {
+                self.error(
+                    Problem::RepeatedColumn {
+                        name: variable.text.clone(),
+                    }
+                    .at(variable.span),
+                );
+                ok = false;
+                continue;
+            }
+            match self.term_ref(term, output, ast::Role::Output, inputs, outputs) {
+                Some(t) => consequents.push(Consequent { output, term: t }),
+                None => ok = false,
+            }
+        }
+        let weight = rule.weight.as_ref().map(|w| self.number(w)).unwrap_or(1.0);
+        ok.then(|| Rule {
+            label,
+            antecedent: antecedent.expect("checked above"),
+            consequents,
+            weight,
+            span: rule.span,
+            weight_span: rule.weight.map(|w| w.span).unwrap_or(rule.span),
+        })
+    }
+
+    fn expr(
+        &mut self,
+        expr: &ast::Expr,
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Option<Antecedent> {
+        match expr {
+            ast::Expr::Is {
+                variable,
+                negated,
+                term,
+            } => {
+                let input = self.variable_ref(variable, ast::Role::Input, inputs, outputs)?;
+                let term = self.term_ref(term, input, ast::Role::Input, inputs, outputs)?;
+                let is = Antecedent::Is { input, term };
+                Some(if *negated {
+                    Antecedent::Not(Box::new(is))
+                } else {
+                    is
+                })
+            }
+            ast::Expr::Not(inner) => Some(Antecedent::Not(Box::new(
+                self.expr(inner, inputs, outputs)?,
+            ))),
+            ast::Expr::And(parts) | ast::Expr::Or(parts) => {
+                // Lower every part so that every error is reported, then combine.
+                let lowered: Vec<Option<Antecedent>> = parts
+                    .iter()
+                    .map(|p| self.expr(p, inputs, outputs))
+                    .collect();
+                let parts: Option<Vec<Antecedent>> = lowered.into_iter().collect();
+                let parts = parts?;
+                Some(if matches!(expr, ast::Expr::And(_)) {
+                    Antecedent::And(parts)
+                } else {
+                    Antecedent::Or(parts)
+                })
+            }
+        }
+    }
+
+    fn fusion(
+        &mut self,
+        fusion: &ast::Fusion,
+        behaviours: &[Behaviour],
+        outputs: &[Variable],
+    ) -> Fusion {
+        if fusion.strategy.text != "lexicographic" {
+            self.error(
+                Problem::UnknownStrategy {
+                    name: fusion.strategy.text.clone(),
+                }
+                .at(fusion.strategy.span),
+            );
+        }
+        let mut priority: Option<Vec<usize>> = None;
+        let mut tolerance = 0.0;
+        let mut tolerance_span = fusion.strategy.span;
+        let mut tolerance_seen = false;
+        let mut tiebreaks: Vec<Option<TieBreak>> = vec![None; outputs.len()];
+        let mut tiebreak_seen: Vec<bool> = vec![false; outputs.len()];
+        for statement in &fusion.statements {
+            match statement {
+                ast::FusionStatement::Priority { order, span } => {
+                    if priority.is_some() {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "priority",
+                            }
+                            .at(*span),
+                        );
+                        continue;
+                    }
+                    priority = Some(self.priority(order, *span, behaviours));
+                }
+                ast::FusionStatement::Tolerance { value, span } => {
+                    if tolerance_seen {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "tolerance",
+                            }
+                            .at(*span),
+                        );
+                    }
+                    tolerance_seen = true;
+                    tolerance = self.number(value);
+                    tolerance_span = value.span;
+                }
+                ast::FusionStatement::Tiebreak { output, rule, span } => {
+                    let index = outputs.iter().position(|v| v.name == output.text);
+                    let Some(index) = index else {
+                        if self.is_broken("output", &output.text) {
+                            continue;
+                        }
+                        self.error(
+                            Problem::UnknownVariable {
+                                name: output.text.clone(),
+                                role: "output",
+                                known: outputs.iter().map(|v| v.name.clone()).collect(),
+                            }
+                            .at(output.span),
+                        );
+                        continue;
+                    };
+                    if tiebreak_seen[index] {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "tiebreak",
+                            }
+                            .at(*span),
+                        );
+                    }
+                    tiebreak_seen[index] = true;
+                    match TieBreak::from_name(&rule.text) {
+                        Some(t) => tiebreaks[index] = Some(t),
+                        None => self.error(
+                            Problem::UnknownTiebreak {
+                                name: rule.text.clone(),
+                            }
+                            .at(rule.span),
+                        ),
+                    }
+                }
+            }
+        }
+        let priority = priority.unwrap_or_else(|| {
+            if !behaviours.is_empty() {
+                self.error(Problem::MissingPriority.at(fusion.strategy.span));
+            }
+            (0..behaviours.len()).collect()
+        });
+        for (index, output) in outputs.iter().enumerate() {
+            if !tiebreak_seen[index] {
+                self.error(
+                    Problem::MissingTiebreak {
+                        output: output.name.clone(),
+                    }
+                    .at(fusion.strategy.span),
+                );
+            }
+        }
+        Fusion::Lexicographic {
+            priority,
+            tolerance,
+            tiebreaks: tiebreaks
+                .into_iter()
+                .map(|t| t.unwrap_or(TieBreak::Largest))
+                .collect(),
+            tolerance_span,
+        }
+    }
+
+    fn priority(
+        &mut self,
+        order: &[ast::Name],
+        span: crate::source::Span,
+        behaviours: &[Behaviour],
+    ) -> Vec<usize> {
+        let mut seen = Seen::new("priority entry");
+        let mut ranked = Vec::new();
+        for name in order {
+            if !seen.insert(name, &mut self.diagnostics) {
+                continue;
+            }
+            match behaviours.iter().position(|b| b.name == name.text) {
+                Some(index) => ranked.push(index),
+                None if self.is_broken("behaviour", &name.text) => {}
+                None => self.error(
+                    Problem::UnknownBehaviour {
+                        name: name.text.clone(),
+                        known: behaviours.iter().map(|b| b.name.clone()).collect(),
+                    }
+                    .at(name.span),
+                ),
+            }
+        }
+        for (index, behaviour) in behaviours.iter().enumerate() {
+            if !ranked.contains(&index) && !order.iter().any(|n| n.text == behaviour.name) {
+                self.error(
+                    Problem::MissingFromPriority {
+                        behaviour: behaviour.name.clone(),
+                    }
+                    .at(span),
+                );
+            }
+        }
+        ranked
+    }
+}

@@ -1,0 +1,263 @@
+//! Stage 2: the intermediate representation: names resolved to indices, units
+//! applied, serialisable with serde under a format version.
+//!
+//! The IR is what every later stage reads (check, lint, compile, the reference
+//! evaluator, importers and exporters). It knows nothing of pest; `lower` builds
+//! it from the syntax tree. Spans are kept for diagnostics but not serialised.
+
+mod lower;
+
+pub use lower::lower;
+
+use crate::membership::Shape;
+use crate::source::Span;
+use serde::{Deserialize, Serialize};
+
+/// Bumped whenever the serialised form changes incompatibly.
+pub const IR_VERSION: u32 = 1;
+
+/// A whole controller: variables, behaviours and how their outputs are fused.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Controller {
+    pub version: u32,
+    pub inputs: Vec<Variable>,
+    pub outputs: Vec<Variable>,
+    pub behaviours: Vec<Behaviour>,
+    pub fusion: Fusion,
+}
+
+/// An input or output variable with its universe and linguistic terms.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Variable {
+    pub name: String,
+    pub min: f64,
+    pub max: f64,
+    /// The discretisation step of an output's domain; `None` for inputs.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub step: Option<f64>,
+    /// The shared term set the terms came from, if any.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub term_set: Option<String>,
+    pub terms: Vec<Term>,
+    #[serde(skip)]
+    pub span: Span,
+    #[serde(skip)]
+    pub universe_span: Span,
+    #[serde(skip)]
+    pub step_span: Span,
+}
+
+/// A linguistic term: a name and a membership function.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Term {
+    pub name: String,
+    #[serde(flatten)]
+    pub shape: Shape,
+    #[serde(skip)]
+    pub span: Span,
+    /// The parameter list `( ... )` as written.
+    #[serde(skip)]
+    pub args_span: Span,
+    /// Each parameter as written.
+    #[serde(skip)]
+    pub param_spans: Vec<Span>,
+}
+
+/// A behaviour: a fuzzy controller with fuzzification and inference only.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Behaviour {
+    pub name: String,
+    /// The behaviour is inactive when its strongest rule fires below this.
+    pub threshold: f64,
+    pub operators: Operators,
+    pub rules: Vec<Rule>,
+    #[serde(skip)]
+    pub span: Span,
+    #[serde(skip)]
+    pub threshold_span: Span,
+}
+
+impl Behaviour {
+    /// Whether any rule of this behaviour concludes on output `output`.
+    pub fn concludes_on(&self, output: usize) -> bool {
+        self.rules
+            .iter()
+            .any(|r| r.consequents.iter().any(|c| c.output == output))
+    }
+}
+
+/// The fuzzy operators of a behaviour. The paper's max-min inference is the
+/// only combination so far; the fields exist so imported engines can say theirs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub struct Operators {
+    pub conjunction: TNorm,
+    pub disjunction: SNorm,
+    pub implication: TNorm,
+    pub aggregation: SNorm,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TNorm {
+    #[default]
+    Minimum,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SNorm {
+    #[default]
+    Maximum,
+}
+
+/// One if-then rule. A table row is a conjunction of its non-don't-care cells.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rule {
+    /// The row label as written (the paper's rule number), or `#N` for the
+    /// N-th unlabelled rule of its behaviour.
+    pub label: String,
+    pub antecedent: Antecedent,
+    pub consequents: Vec<Consequent>,
+    /// Scales the rule's strength; 1 unless written `with W`.
+    pub weight: f64,
+    #[serde(skip)]
+    pub span: Span,
+    #[serde(skip)]
+    pub weight_span: Span,
+}
+
+/// A condition over the inputs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Antecedent {
+    /// `inputs[input] is terms[term]`.
+    Is {
+        input: usize,
+        term: usize,
+    },
+    Not(Box<Antecedent>),
+    /// The minimum of the parts; an empty conjunction (a row of don't cares) is 1.
+    And(Vec<Antecedent>),
+    /// The maximum of the parts; an empty disjunction is 0.
+    Or(Vec<Antecedent>),
+}
+
+impl Antecedent {
+    /// The `(input, term)` pairs when this is a plain conjunction of terms (a
+    /// table row), the form the fast paths and lints understand.
+    pub fn as_conjunction(&self) -> Option<Vec<(usize, usize)>> {
+        match self {
+            Antecedent::Is { input, term } => Some(vec![(*input, *term)]),
+            Antecedent::And(parts) => parts
+                .iter()
+                .map(|p| match p {
+                    Antecedent::Is { input, term } => Some((*input, *term)),
+                    _ => None,
+                })
+                .collect(),
+            _ => None,
+        }
+    }
+}
+
+/// `outputs[output] is terms[term]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Consequent {
+    pub output: usize,
+    pub term: usize,
+}
+
+/// How the behaviours' output sets become one command.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "strategy", rename_all = "snake_case")]
+pub enum Fusion {
+    /// Eqs. 14-17: per output, each behaviour in priority order keeps the
+    /// maximisers of its membership among what the previous ones kept.
+    Lexicographic {
+        /// Behaviour indices, most important first.
+        priority: Vec<usize>,
+        /// Values within this of the maximum count as maximal.
+        tolerance: f64,
+        /// One per output, in output order.
+        tiebreaks: Vec<TieBreak>,
+        #[serde(skip)]
+        tolerance_span: Span,
+    },
+}
+
+/// How one value is picked from the set left after every behaviour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TieBreak {
+    Largest,
+    Smallest,
+    /// Smallest |y|; between +v and -v the smaller value, -v.
+    SmallestMagnitude,
+    /// The median element of the set (the lower one of an even count).
+    Middle,
+}
+
+impl TieBreak {
+    pub fn from_name(name: &str) -> Option<TieBreak> {
+        Some(match name {
+            "largest" => TieBreak::Largest,
+            "smallest" => TieBreak::Smallest,
+            "smallest_magnitude" => TieBreak::SmallestMagnitude,
+            "middle" => TieBreak::Middle,
+            _ => return None,
+        })
+    }
+}
+
+impl Variable {
+    /// The number of grid points of an output's domain: min, min + step, ...
+    /// up to max (a last partial step is dropped). 0 for inputs.
+    pub fn grid_len(&self) -> usize {
+        match self.step {
+            Some(step) if step > 0.0 && self.max > self.min => {
+                // The epsilon keeps [0, 1.3] step 0.01 at 131 points despite rounding.
+                ((self.max - self.min) / step + 1e-9).floor() as usize + 1
+            }
+            _ => 0,
+        }
+    }
+
+    /// The value of grid point `index`.
+    pub fn grid_point(&self, index: usize) -> f64 {
+        self.min + index as f64 * self.step.unwrap_or(0.0)
+    }
+
+    /// The membership of grid point `index` in `term`: the shape's value
+    /// there, except that a singleton is 1 at the grid point nearest to it.
+    pub fn sampled_membership(&self, term: &Term, index: usize) -> f64 {
+        match term.shape {
+            Shape::Singleton { at } => {
+                let step = self.step.unwrap_or(1.0);
+                let nearest = ((at - self.min) / step).round();
+                if nearest >= 0.0 && nearest as usize == index {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            shape => shape.membership(self.grid_point(index)),
+        }
+    }
+
+    pub fn term_index(&self, name: &str) -> Option<usize> {
+        self.terms.iter().position(|t| t.name == name)
+    }
+}
+
+impl Controller {
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.inputs.iter().position(|v| v.name == name)
+    }
+
+    pub fn output_index(&self, name: &str) -> Option<usize> {
+        self.outputs.iter().position(|v| v.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests;

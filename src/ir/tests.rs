@@ -1,0 +1,117 @@
+use super::*;
+use crate::syntax::parse;
+
+fn lower_text(text: &str) -> (Controller, Vec<crate::diagnostic::Diagnostic>) {
+    let (file, syntax) = parse(text);
+    assert!(syntax.is_empty(), "{syntax:#?}");
+    lower(&file)
+}
+
+const SMALL: &str = "
+terms d { N = sigmoid(-8, 0.6)  F = sigmoid(8, 1.4) }
+input x in [0, 4] uses d
+input y in [0, 4] uses d
+output u in [0, 1] step 0.1 { S = gaussian(0, 0.2)  L = gaussian(1, 0.2) }
+behaviour b {
+  threshold 0.2
+  table (x, y) => (u) {
+    1: N - => S
+    F F => L
+  }
+  rule r: if x is not N or y is F then u is L with 0.5
+}
+fusion lexicographic { priority b  tolerance 0.01  tiebreak u largest }
+";
+
+#[test]
+fn lowers_names_to_indices() {
+    let (c, diagnostics) = lower_text(SMALL);
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    assert_eq!(c.inputs.len(), 2);
+    assert_eq!(c.inputs[1].term_set.as_deref(), Some("d"));
+    let b = &c.behaviours[0];
+    assert_eq!(b.threshold, 0.2);
+    assert_eq!(b.rules.len(), 3);
+    assert_eq!(b.rules[0].label, "1");
+    assert_eq!(b.rules[1].label, "#2");
+    assert_eq!(
+        b.rules[0].antecedent,
+        Antecedent::And(vec![Antecedent::Is { input: 0, term: 0 }])
+    );
+    assert_eq!(
+        b.rules[1].consequents,
+        vec![Consequent { output: 0, term: 1 }]
+    );
+    assert_eq!(b.rules[2].weight, 0.5);
+    assert!(
+        matches!(&b.rules[2].antecedent, Antecedent::Or(parts) if matches!(parts[0], Antecedent::Not(_)))
+    );
+    let Fusion::Lexicographic {
+        priority,
+        tolerance,
+        tiebreaks,
+        ..
+    } = &c.fusion;
+    assert_eq!(
+        (priority.as_slice(), *tolerance, tiebreaks.as_slice()),
+        (&[0][..], 0.01, &[TieBreak::Largest][..])
+    );
+}
+
+#[test]
+fn grid_has_the_expected_points() {
+    let (c, _) = lower_text(SMALL);
+    assert_eq!(c.outputs[0].grid_len(), 11);
+    assert!((c.outputs[0].grid_point(10) - 1.0).abs() < 1e-12);
+    let u = Variable {
+        step: Some(0.01),
+        max: 1.3,
+        ..c.outputs[0].clone()
+    };
+    assert_eq!(u.grid_len(), 131);
+    let w = Variable {
+        step: Some(0.01),
+        min: -4.3,
+        max: 4.3,
+        ..c.outputs[0].clone()
+    };
+    assert_eq!(w.grid_len(), 861);
+}
+
+#[test]
+fn ir_round_trips_through_json() {
+    let (c, _) = lower_text(SMALL);
+    let json = serde_json::to_string(&c).expect("serialises");
+    let back: Controller = serde_json::from_str(&json).expect("deserialises");
+    // Spans are not serialised; everything else must survive.
+    assert_eq!(serde_json::to_string(&back).expect("serialises"), json);
+    assert_eq!(
+        back.behaviours[0].rules,
+        c.behaviours[0]
+            .rules
+            .iter()
+            .map(|r| Rule {
+                span: Default::default(),
+                weight_span: Default::default(),
+                ..r.clone()
+            })
+            .collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn miscased_term_gets_did_you_mean() {
+    let text = SMALL.replace("F F => L", "F F => l");
+    let (_, diagnostics) = lower_text(&text);
+    assert_eq!(diagnostics.len(), 1, "{diagnostics:#?}");
+    assert_eq!(diagnostics[0].code, "E0102");
+    assert_eq!(diagnostics[0].help.as_deref(), Some("did you mean `L`?"));
+}
+
+#[test]
+fn poisoned_terms_do_not_cascade() {
+    let text = SMALL.replace("N = sigmoid(-8, 0.6)", "N = sigmod(-8, 0.6)");
+    let (_, diagnostics) = lower_text(&text);
+    let codes: Vec<_> = diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(codes, vec!["E0107"], "{diagnostics:#?}");
+}

@@ -1,0 +1,21 @@
+//! bbfm: a rule language and controller compiler for behaviour-based fuzzy
+//! navigation (BBFM: fuzzy behaviours fused by lexicographic multi-objective
+//! optimisation, without defuzzification).
+//!
+//! Data flows one way; see ARCHITECTURE.md:
+//! `source` -> `syntax` -> `ir` -> `check` -> `compile` -> `engine`, with
+//! `frontend` chaining the stages and `cli` the only place that touches files.
+
+pub mod check;
+pub mod cli;
+pub mod compile;
+pub mod diagnostic;
+pub mod engine;
+pub mod frontend;
+pub mod ir;
+pub mod membership;
+pub mod reference;
+pub mod render;
+pub mod source;
+pub mod suggest;
+pub mod syntax;

@@ -1,0 +1,287 @@
+//! Membership functions: the shapes a linguistic term can take, and their values.
+//!
+//! This is pure math, shared by the IR (as data), the compiler (to sample output
+//! terms) and the engine (to fuzzify inputs). It knows nothing of text or files.
+
+use serde::{Deserialize, Serialize};
+
+/// The shape of a linguistic term's membership function.
+///
+/// Parameters are in the units of the variable's universe. The formulas follow
+/// the paper (eqs. 5-8) for `Gaussian` and `Sigmoid`, and fuzzylite for the rest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+pub enum Shape {
+    /// `exp(-(x - center)^2 / (2 sigma^2))` (eqs. 5, 6).
+    Gaussian { center: f64, sigma: f64 },
+    /// `1 / (1 + exp(-slope (x - inflection)))` (eqs. 7, 8): rising for a
+    /// positive slope, falling for a negative one.
+    Sigmoid { slope: f64, inflection: f64 },
+    /// 0 outside `[a, c]`, 1 at `b`, linear in between.
+    Triangle { a: f64, b: f64, c: f64 },
+    /// 0 outside `[a, d]`, 1 on `[b, c]`, linear in between.
+    Trapezoid { a: f64, b: f64, c: f64, d: f64 },
+    /// Left shoulder: 1 up to `start`, 0 from `end`, a smooth quadratic spline between.
+    ZShape { start: f64, end: f64 },
+    /// Right shoulder: 0 up to `start`, 1 from `end`, a smooth quadratic spline between.
+    SShape { start: f64, end: f64 },
+    /// 1 at `at` and 0 elsewhere; on an output grid, 1 at the nearest grid point.
+    Singleton { at: f64 },
+}
+
+/// Why a shape could not be built from a name and its arguments.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShapeError {
+    Unknown,
+    Arity { expected: usize },
+}
+
+/// Every shape name the language accepts, with its parameter names.
+pub const SHAPES: &[(&str, &[&str])] = &[
+    ("gaussian", &["center", "sigma"]),
+    ("sigmoid", &["slope", "inflection"]),
+    ("triangle", &["a", "b", "c"]),
+    ("trapezoid", &["a", "b", "c", "d"]),
+    ("zshape", &["start", "end"]),
+    ("sshape", &["start", "end"]),
+    ("singleton", &["at"]),
+];
+
+impl Shape {
+    /// Builds a shape from its language name (`gaussian`) and arguments.
+    pub fn from_call(name: &str, args: &[f64]) -> Result<Shape, ShapeError> {
+        let params = SHAPES
+            .iter()
+            .find(|(known, _)| *known == name)
+            .map(|(_, params)| params.len())
+            .ok_or(ShapeError::Unknown)?;
+        if args.len() != params {
+            return Err(ShapeError::Arity { expected: params });
+        }
+        Ok(match (name, args) {
+            ("gaussian", &[center, sigma]) => Shape::Gaussian { center, sigma },
+            ("sigmoid", &[slope, inflection]) => Shape::Sigmoid { slope, inflection },
+            ("triangle", &[a, b, c]) => Shape::Triangle { a, b, c },
+            ("trapezoid", &[a, b, c, d]) => Shape::Trapezoid { a, b, c, d },
+            ("zshape", &[start, end]) => Shape::ZShape { start, end },
+            ("sshape", &[start, end]) => Shape::SShape { start, end },
+            ("singleton", &[at]) => Shape::Singleton { at },
+            _ => return Err(ShapeError::Unknown),
+        })
+    }
+
+    /// The language name of this shape.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Shape::Gaussian { .. } => "gaussian",
+            Shape::Sigmoid { .. } => "sigmoid",
+            Shape::Triangle { .. } => "triangle",
+            Shape::Trapezoid { .. } => "trapezoid",
+            Shape::ZShape { .. } => "zshape",
+            Shape::SShape { .. } => "sshape",
+            Shape::Singleton { .. } => "singleton",
+        }
+    }
+
+    /// The parameters in declaration order.
+    pub fn parameters(&self) -> Vec<f64> {
+        match *self {
+            Shape::Gaussian { center, sigma } => vec![center, sigma],
+            Shape::Sigmoid { slope, inflection } => vec![slope, inflection],
+            Shape::Triangle { a, b, c } => vec![a, b, c],
+            Shape::Trapezoid { a, b, c, d } => vec![a, b, c, d],
+            Shape::ZShape { start, end } | Shape::SShape { start, end } => vec![start, end],
+            Shape::Singleton { at } => vec![at],
+        }
+    }
+
+    /// The membership degree of `x`, in `[0, 1]` for every finite `x` and valid shape.
+    pub fn membership(&self, x: f64) -> f64 {
+        match *self {
+            Shape::Gaussian { center, sigma } => {
+                let z = (x - center) / sigma;
+                (-0.5 * z * z).exp()
+            }
+            // exp overflows to infinity far on the falling side, giving exactly 0.
+            Shape::Sigmoid { slope, inflection } => 1.0 / (1.0 + (-slope * (x - inflection)).exp()),
+            Shape::Triangle { a, b, c } => {
+                if x < a || x > c {
+                    0.0
+                } else if x == b {
+                    1.0
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Shape::Trapezoid { a, b, c, d } => {
+                if x < a || x > d {
+                    0.0
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else if x <= c {
+                    1.0
+                } else {
+                    (d - x) / (d - c)
+                }
+            }
+            Shape::ZShape { start, end } => 1.0 - s_curve(x, start, end),
+            Shape::SShape { start, end } => s_curve(x, start, end),
+            Shape::Singleton { at } => {
+                if x == at {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// The rising quadratic spline from 0 at `start` to 1 at `end` (fuzzylite's SShape).
+fn s_curve(x: f64, start: f64, end: f64) -> f64 {
+    if x <= start {
+        0.0
+    } else if x >= end {
+        1.0
+    } else if x <= 0.5 * (start + end) {
+        let t = (x - start) / (end - start);
+        2.0 * t * t
+    } else {
+        let t = (x - end) / (end - start);
+        1.0 - 2.0 * t * t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-12
+    }
+
+    #[test]
+    fn gaussian_matches_hand_values() {
+        let g = Shape::Gaussian {
+            center: 1.0,
+            sigma: 0.5,
+        };
+        assert_eq!(g.membership(1.0), 1.0);
+        // One sigma away: exp(-1/2).
+        assert!(close(g.membership(1.5), 0.606_530_659_712_633_4));
+        // Two sigma away: exp(-2).
+        assert!(close(g.membership(0.0), 0.135_335_283_236_612_7));
+    }
+
+    #[test]
+    fn sigmoid_matches_hand_values() {
+        let s = Shape::Sigmoid {
+            slope: 2.0,
+            inflection: 1.0,
+        };
+        assert_eq!(s.membership(1.0), 0.5);
+        // 1 / (1 + e^-2)
+        assert!(close(s.membership(2.0), 0.880_797_077_977_882_3));
+        let falling = Shape::Sigmoid {
+            slope: -2.0,
+            inflection: 1.0,
+        };
+        assert!(close(falling.membership(2.0), 0.119_202_922_022_117_7));
+        // Far out on the falling side exp overflows; the value must still be 0, not NaN.
+        assert_eq!(falling.membership(1e6), 0.0);
+        assert_eq!(s.membership(1e6), 1.0);
+    }
+
+    #[test]
+    fn triangle_and_trapezoid_are_piecewise_linear() {
+        let t = Shape::Triangle {
+            a: 0.0,
+            b: 1.0,
+            c: 3.0,
+        };
+        assert_eq!(t.membership(-0.1), 0.0);
+        assert_eq!(t.membership(0.5), 0.5);
+        assert_eq!(t.membership(1.0), 1.0);
+        assert_eq!(t.membership(2.0), 0.5);
+        assert_eq!(t.membership(3.0), 0.0);
+        // A shoulder triangle (a == b) peaks at its left edge.
+        let shoulder = Shape::Triangle {
+            a: 0.0,
+            b: 0.0,
+            c: 2.0,
+        };
+        assert_eq!(shoulder.membership(0.0), 1.0);
+        assert_eq!(shoulder.membership(1.0), 0.5);
+        let z = Shape::Trapezoid {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+            d: 4.0,
+        };
+        assert_eq!(z.membership(0.25), 0.25);
+        assert_eq!(z.membership(1.5), 1.0);
+        assert_eq!(z.membership(3.0), 0.5);
+        assert_eq!(z.membership(4.5), 0.0);
+        let open_right = Shape::Trapezoid {
+            a: 0.0,
+            b: 1.0,
+            c: 4.0,
+            d: 4.0,
+        };
+        assert_eq!(open_right.membership(4.0), 1.0);
+    }
+
+    #[test]
+    fn z_and_s_shapes_are_smooth_shoulders() {
+        let s = Shape::SShape {
+            start: 0.0,
+            end: 2.0,
+        };
+        assert_eq!(s.membership(-1.0), 0.0);
+        assert!(close(s.membership(0.5), 0.125)); // 2 (0.25)^2
+        assert_eq!(s.membership(1.0), 0.5);
+        assert!(close(s.membership(1.5), 0.875)); // 1 - 2 (0.25)^2
+        assert_eq!(s.membership(2.0), 1.0);
+        let z = Shape::ZShape {
+            start: 0.0,
+            end: 2.0,
+        };
+        assert!(close(z.membership(0.5), 0.875));
+        assert_eq!(z.membership(3.0), 0.0);
+        assert_eq!(z.membership(-3.0), 1.0);
+    }
+
+    #[test]
+    fn singleton_is_one_only_at_its_point() {
+        let s = Shape::Singleton { at: 0.5 };
+        assert_eq!(s.membership(0.5), 1.0);
+        assert_eq!(s.membership(0.5000001), 0.0);
+    }
+
+    #[test]
+    fn from_call_checks_name_and_arity() {
+        assert_eq!(
+            Shape::from_call("gaussian", &[0.0, 1.0]),
+            Ok(Shape::Gaussian {
+                center: 0.0,
+                sigma: 1.0
+            })
+        );
+        assert_eq!(
+            Shape::from_call("gaussian", &[0.0]),
+            Err(ShapeError::Arity { expected: 2 })
+        );
+        assert_eq!(
+            Shape::from_call("gauss", &[0.0, 1.0]),
+            Err(ShapeError::Unknown)
+        );
+        for (name, params) in SHAPES {
+            let args = vec![0.5; params.len()];
+            let shape = Shape::from_call(name, &args).expect("every listed shape builds");
+            assert_eq!(shape.name(), *name);
+            assert_eq!(shape.parameters(), args);
+        }
+    }
+}

@@ -1,0 +1,183 @@
+//! The syntax tree: what the file says, with byte spans, before any name is resolved.
+
+use crate::source::Span;
+
+/// A name as written, with where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Name {
+    pub text: String,
+    pub span: Span,
+}
+
+/// A numeric literal (`-pi/2`, `30deg`) and its value in plain units (radians for `deg`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Number {
+    pub value: f64,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct File {
+    pub items: Vec<Item>,
+    /// Items that did not parse, by keyword and name where those could be
+    /// read, so later stages can stay quiet about references to them.
+    pub broken: Vec<BrokenItem>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct BrokenItem {
+    /// `terms`, `input`, `output`, `behaviour` or `fusion`.
+    pub keyword: String,
+    pub name: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Item {
+    TermSet(TermSet),
+    Variable(Variable),
+    Behaviour(Behaviour),
+    Fusion(Fusion),
+}
+
+/// `terms NAME { ... }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TermSet {
+    pub name: Name,
+    pub terms: Vec<TermDef>,
+    pub span: Span,
+}
+
+/// `N = gaussian(0, 0.3)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TermDef {
+    pub name: Name,
+    pub shape: Name,
+    pub args: Vec<Number>,
+    /// The `( ... )` part, for arity errors.
+    pub args_span: Span,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Input,
+    Output,
+}
+
+/// `input NAME in [min, max] (step s)? (uses SET | { terms })`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub role: Role,
+    pub name: Name,
+    pub min: Number,
+    pub max: Number,
+    pub universe_span: Span,
+    pub step: Option<Number>,
+    pub terms: TermSource,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum TermSource {
+    Uses(Name),
+    Inline(Vec<TermDef>),
+}
+
+/// `behaviour NAME { statements }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Behaviour {
+    pub name: Name,
+    pub statements: Vec<BehaviourStatement>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum BehaviourStatement {
+    Threshold { value: Number, span: Span },
+    Table(Table),
+    Rule(RuleStatement),
+}
+
+/// `table (inputs) => (outputs) { rows }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub inputs: Vec<Name>,
+    pub outputs: Vec<Name>,
+    pub rows: Vec<Row>,
+    pub span: Span,
+}
+
+/// `LABEL: cells => cells`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub label: Option<Name>,
+    pub conditions: Vec<Cell>,
+    pub conclusions: Vec<Cell>,
+    pub conditions_span: Span,
+    pub conclusions_span: Span,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    DontCare(Span),
+    Term(Name),
+}
+
+impl Cell {
+    pub fn span(&self) -> Span {
+        match self {
+            Cell::DontCare(span) => *span,
+            Cell::Term(name) => name.span,
+        }
+    }
+}
+
+/// `rule LABEL: if EXPR then v is T, ... (with W)?`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RuleStatement {
+    pub label: Option<Name>,
+    pub antecedent: Expr,
+    pub consequents: Vec<(Name, Name)>,
+    pub weight: Option<Number>,
+    pub span: Span,
+}
+
+/// An antecedent expression.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expr {
+    /// `variable is term` or `variable is not term`.
+    Is {
+        variable: Name,
+        negated: bool,
+        term: Name,
+    },
+    Not(Box<Expr>),
+    And(Vec<Expr>),
+    Or(Vec<Expr>),
+}
+
+/// `fusion STRATEGY { statements }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fusion {
+    pub strategy: Name,
+    pub statements: Vec<FusionStatement>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum FusionStatement {
+    Priority {
+        order: Vec<Name>,
+        span: Span,
+    },
+    Tolerance {
+        value: Number,
+        span: Span,
+    },
+    Tiebreak {
+        output: Name,
+        rule: Name,
+        span: Span,
+    },
+}

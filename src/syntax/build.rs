@@ -1,0 +1,447 @@
+//! pest pairs -> syntax tree, one function per grammar rule (pest `meta`'s shape).
+
+use super::ast::*;
+use super::grammar::Rule;
+use super::reparse;
+use crate::diagnostic::Diagnostic;
+use crate::source::Span;
+use pest::iterators::Pair;
+
+pub(super) struct Builder<'t> {
+    /// The whole file, for messages about swallowed pieces.
+    text: &'t str,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+fn span(pair: &Pair<Rule>) -> Span {
+    let s = pair.as_span();
+    Span::new(s.start(), s.end())
+}
+
+fn name(pair: Pair<Rule>) -> Name {
+    Name {
+        span: span(&pair),
+        text: pair.as_str().to_string(),
+    }
+}
+
+/// The inner pairs that carry meaning (keywords and punctuation dropped).
+fn parts(pair: Pair<Rule>) -> Vec<Pair<Rule>> {
+    pair.into_inner()
+        .filter(|p| {
+            !matches!(
+                p.as_rule(),
+                Rule::lbrace
+                    | Rule::rbrace
+                    | Rule::lparen
+                    | Rule::rparen
+                    | Rule::lbrack
+                    | Rule::rbrack
+                    | Rule::comma
+                    | Rule::colon
+                    | Rule::equals
+                    | Rule::arrow
+                    | Rule::greater
+                    | Rule::kw_terms
+                    | Rule::kw_input
+                    | Rule::kw_output
+                    | Rule::kw_behaviour
+                    | Rule::kw_fusion
+                    | Rule::kw_in
+                    | Rule::kw_step
+                    | Rule::kw_uses
+                    | Rule::kw_threshold
+                    | Rule::kw_table
+                    | Rule::kw_rule
+                    | Rule::kw_if
+                    | Rule::kw_then
+                    | Rule::kw_and
+                    | Rule::kw_or
+                    | Rule::kw_is
+                    | Rule::kw_with
+                    | Rule::kw_priority
+                    | Rule::kw_tolerance
+                    | Rule::kw_tiebreak
+                    | Rule::EOI
+            )
+        })
+        .collect()
+}
+
+impl<'t> Builder<'t> {
+    pub fn new(text: &'t str) -> Self {
+        Builder {
+            text,
+            diagnostics: Vec::new(),
+        }
+    }
+
+    fn swallowed(&mut self, pair: Pair<Rule>, rule: Rule) {
+        let offset = pair.as_span().start();
+        self.diagnostics
+            .push(reparse(rule, self.text, pair.as_str(), offset));
+    }
+
+    pub fn file(&mut self, pair: Pair<Rule>) -> File {
+        let mut items = Vec::new();
+        let mut broken = Vec::new();
+        for part in parts(pair) {
+            match part.as_rule() {
+                Rule::term_set => items.push(Item::TermSet(self.term_set(part))),
+                Rule::input_decl => items.push(Item::Variable(self.variable(part, Role::Input))),
+                Rule::output_decl => items.push(Item::Variable(self.variable(part, Role::Output))),
+                Rule::behaviour => items.push(Item::Behaviour(self.behaviour(part))),
+                Rule::fusion => items.push(Item::Fusion(self.fusion(part))),
+                Rule::bad_item => {
+                    broken.extend(broken_item(part.as_str()));
+                    self.swallowed(part, Rule::item_alone);
+                }
+                _ => {}
+            }
+        }
+        File { items, broken }
+    }
+
+    fn term_set(&mut self, pair: Pair<Rule>) -> TermSet {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let set_name = name(inner.next().expect("grammar: term_set has a name"));
+        let terms = self.term_block(inner.next().expect("grammar: term_set has a block"));
+        TermSet {
+            name: set_name,
+            terms,
+            span: whole,
+        }
+    }
+
+    fn term_block(&mut self, pair: Pair<Rule>) -> Vec<TermDef> {
+        let mut terms = Vec::new();
+        for part in parts(pair) {
+            match part.as_rule() {
+                Rule::term_def => terms.push(self.term_def(part)),
+                Rule::bad_term_def => self.swallowed(part, Rule::term_def_alone),
+                _ => {}
+            }
+        }
+        terms
+    }
+
+    fn term_def(&mut self, pair: Pair<Rule>) -> TermDef {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let term_name = name(inner.next().expect("grammar: term_def has a name"));
+        let shape = inner.next().expect("grammar: term_def has a shape");
+        let shape_span = span(&shape);
+        let mut shape_parts = parts(shape).into_iter();
+        let shape_name = name(shape_parts.next().expect("grammar: shape has a name"));
+        let args: Vec<Number> = shape_parts.map(number).collect();
+        TermDef {
+            name: term_name,
+            args_span: Span::new(shape_name.span.end, shape_span.end),
+            shape: shape_name,
+            args,
+            span: whole,
+        }
+    }
+
+    fn variable(&mut self, pair: Pair<Rule>, role: Role) -> Variable {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let var_name = name(inner.next().expect("grammar: variable has a name"));
+        let universe = inner.next().expect("grammar: variable has a universe");
+        let universe_span = span(&universe);
+        let mut bounds = parts(universe).into_iter().map(number);
+        let min = bounds.next().expect("grammar: universe has a min");
+        let max = bounds.next().expect("grammar: universe has a max");
+        let mut step = None;
+        let mut terms = TermSource::Inline(Vec::new());
+        for part in inner {
+            match part.as_rule() {
+                Rule::step_clause => step = parts(part).into_iter().next().map(number),
+                Rule::uses_clause => {
+                    if let Some(set) = parts(part).into_iter().next() {
+                        terms = TermSource::Uses(name(set));
+                    }
+                }
+                Rule::term_block => terms = TermSource::Inline(self.term_block(part)),
+                _ => {}
+            }
+        }
+        Variable {
+            role,
+            name: var_name,
+            min,
+            max,
+            universe_span,
+            step,
+            terms,
+            span: whole,
+        }
+    }
+
+    fn behaviour(&mut self, pair: Pair<Rule>) -> Behaviour {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let behaviour_name = name(inner.next().expect("grammar: behaviour has a name"));
+        let mut statements = Vec::new();
+        for part in inner {
+            match part.as_rule() {
+                Rule::threshold_stmt => {
+                    let stmt_span = span(&part);
+                    if let Some(value) = parts(part).into_iter().next().map(number) {
+                        statements.push(BehaviourStatement::Threshold {
+                            value,
+                            span: stmt_span,
+                        });
+                    }
+                }
+                Rule::table => statements.push(BehaviourStatement::Table(self.table(part))),
+                Rule::rule_stmt => {
+                    statements.push(BehaviourStatement::Rule(self.rule_statement(part)))
+                }
+                Rule::bad_behaviour_stmt => self.swallowed(part, Rule::behaviour_stmt_alone),
+                _ => {}
+            }
+        }
+        Behaviour {
+            name: behaviour_name,
+            statements,
+            span: whole,
+        }
+    }
+
+    fn table(&mut self, pair: Pair<Rule>) -> Table {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let columns = |p: Pair<Rule>| parts(p).into_iter().map(name).collect::<Vec<_>>();
+        let inputs = columns(inner.next().expect("grammar: table has input columns"));
+        let outputs = columns(inner.next().expect("grammar: table has output columns"));
+        let mut rows = Vec::new();
+        for part in inner {
+            match part.as_rule() {
+                Rule::row => rows.push(row(part)),
+                Rule::bad_row => self.swallowed(part, Rule::row_alone),
+                _ => {}
+            }
+        }
+        Table {
+            inputs,
+            outputs,
+            rows,
+            span: whole,
+        }
+    }
+
+    fn rule_statement(&mut self, pair: Pair<Rule>) -> RuleStatement {
+        let whole = span(&pair);
+        let mut label = None;
+        let mut antecedent = None;
+        let mut consequents = Vec::new();
+        let mut weight = None;
+        for part in parts(pair) {
+            match part.as_rule() {
+                Rule::row_label => label = Some(name(part)),
+                Rule::expr => antecedent = Some(expr(part)),
+                Rule::consequent => {
+                    let mut pieces = parts(part).into_iter().map(name);
+                    if let (Some(variable), Some(term)) = (pieces.next(), pieces.next()) {
+                        consequents.push((variable, term));
+                    }
+                }
+                Rule::weight_clause => weight = parts(part).into_iter().next().map(number),
+                _ => {}
+            }
+        }
+        RuleStatement {
+            label,
+            antecedent: antecedent.unwrap_or(Expr::And(Vec::new())),
+            consequents,
+            weight,
+            span: whole,
+        }
+    }
+
+    fn fusion(&mut self, pair: Pair<Rule>) -> Fusion {
+        let whole = span(&pair);
+        let mut inner = parts(pair).into_iter();
+        let strategy = name(inner.next().expect("grammar: fusion has a strategy"));
+        let mut statements = Vec::new();
+        for part in inner {
+            let stmt_span = span(&part);
+            match part.as_rule() {
+                Rule::priority_stmt => statements.push(FusionStatement::Priority {
+                    order: parts(part).into_iter().map(name).collect(),
+                    span: stmt_span,
+                }),
+                Rule::tolerance_stmt => {
+                    if let Some(value) = parts(part).into_iter().next().map(number) {
+                        statements.push(FusionStatement::Tolerance {
+                            value,
+                            span: stmt_span,
+                        });
+                    }
+                }
+                Rule::tiebreak_stmt => {
+                    let mut pieces = parts(part).into_iter().map(name);
+                    if let (Some(output), Some(rule)) = (pieces.next(), pieces.next()) {
+                        statements.push(FusionStatement::Tiebreak {
+                            output,
+                            rule,
+                            span: stmt_span,
+                        });
+                    }
+                }
+                Rule::bad_fusion_stmt => self.swallowed(part, Rule::fusion_stmt_alone),
+                _ => {}
+            }
+        }
+        Fusion {
+            strategy,
+            statements,
+            span: whole,
+        }
+    }
+}
+
+/// The keyword and name a broken item starts with, if it starts like an item.
+fn broken_item(text: &str) -> Option<BrokenItem> {
+    let mut words = text
+        .split(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .filter(|w| !w.is_empty());
+    let keyword = words.next()?;
+    let keyword = match keyword {
+        "behavior" => "behaviour",
+        "terms" | "input" | "output" | "behaviour" | "fusion" => keyword,
+        _ => return None,
+    };
+    Some(BrokenItem {
+        keyword: keyword.to_string(),
+        name: words.next().unwrap_or("").to_string(),
+    })
+}
+
+fn row(pair: Pair<Rule>) -> Row {
+    let whole = span(&pair);
+    let mut label = None;
+    let mut sides = Vec::new();
+    for part in parts(pair) {
+        match part.as_rule() {
+            Rule::row_label => label = Some(name(part)),
+            Rule::cells => {
+                let side_span = span(&part);
+                let cells: Vec<Cell> = parts(part)
+                    .into_iter()
+                    .map(|cell| {
+                        let inner = cell
+                            .into_inner()
+                            .next()
+                            .expect("grammar: a cell has content");
+                        match inner.as_rule() {
+                            Rule::dont_care => Cell::DontCare(span(&inner)),
+                            _ => Cell::Term(name(inner)),
+                        }
+                    })
+                    .collect();
+                sides.push((cells, side_span));
+            }
+            _ => {}
+        }
+    }
+    let mut sides = sides.into_iter();
+    let (conditions, conditions_span) = sides.next().unwrap_or_default();
+    let (conclusions, conclusions_span) = sides.next().unwrap_or_default();
+    Row {
+        label,
+        conditions,
+        conclusions,
+        conditions_span,
+        conclusions_span,
+        span: whole,
+    }
+}
+
+fn expr(pair: Pair<Rule>) -> Expr {
+    let mut disjuncts: Vec<Expr> = parts(pair).into_iter().map(conjunction).collect();
+    if disjuncts.len() == 1 {
+        disjuncts.pop().expect("one disjunct")
+    } else {
+        Expr::Or(disjuncts)
+    }
+}
+
+fn conjunction(pair: Pair<Rule>) -> Expr {
+    let mut conjuncts: Vec<Expr> = parts(pair).into_iter().map(negation).collect();
+    if conjuncts.len() == 1 {
+        conjuncts.pop().expect("one conjunct")
+    } else {
+        Expr::And(conjuncts)
+    }
+}
+
+fn negation(pair: Pair<Rule>) -> Expr {
+    let mut inner = pair
+        .into_inner()
+        .filter(|p| !matches!(p.as_rule(), Rule::lparen | Rule::rparen));
+    let first = inner.next().expect("grammar: negation has content");
+    match first.as_rule() {
+        Rule::kw_not => Expr::Not(Box::new(negation(
+            inner.next().expect("grammar: not has an operand"),
+        ))),
+        Rule::expr => expr(first),
+        _ => is_test(first),
+    }
+}
+
+fn is_test(pair: Pair<Rule>) -> Expr {
+    let mut variable = None;
+    let mut term = None;
+    let mut negated = false;
+    for part in parts(pair) {
+        match part.as_rule() {
+            Rule::kw_not => negated = true,
+            Rule::name if variable.is_none() => variable = Some(name(part)),
+            Rule::name => term = Some(name(part)),
+            _ => {}
+        }
+    }
+    Expr::Is {
+        variable: variable.expect("grammar: is_test has a variable"),
+        negated,
+        term: term.expect("grammar: is_test has a term"),
+    }
+}
+
+/// Evaluates `factor (* | /) factor ...` left to right; `deg` converts to radians.
+fn number(pair: Pair<Rule>) -> Number {
+    let whole = span(&pair);
+    let mut value = 1.0;
+    let mut dividing = false;
+    for part in pair.into_inner() {
+        match part.as_rule() {
+            Rule::mul_op => dividing = part.as_str() == "/",
+            Rule::factor => {
+                let f = factor(part);
+                value = if dividing { value / f } else { value * f };
+            }
+            _ => {}
+        }
+    }
+    Number { value, span: whole }
+}
+
+fn factor(pair: Pair<Rule>) -> f64 {
+    let mut sign = 1.0;
+    let mut magnitude = f64::NAN;
+    let mut scale = 1.0;
+    for part in pair.into_inner() {
+        match part.as_rule() {
+            Rule::minus => sign = -1.0,
+            // The grammar only admits decimal literals, which Rust parses (to inf if huge).
+            Rule::float => magnitude = part.as_str().parse().unwrap_or(f64::NAN),
+            Rule::kw_pi => magnitude = std::f64::consts::PI,
+            Rule::degrees => scale = std::f64::consts::PI / 180.0,
+            _ => {}
+        }
+    }
+    sign * magnitude * scale
+}

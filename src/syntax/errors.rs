@@ -1,0 +1,124 @@
+//! Turns pest's failures into `Problem::Syntax` diagnostics that name tokens,
+//! never grammar rules.
+
+use super::grammar::Rule;
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::source::Span;
+use pest::error::{Error, ErrorVariant, InputLocation};
+
+/// A diagnostic for a failed parse of a piece of `file` that starts at byte
+/// `offset`; what was found is read from the whole file, so that the end of a
+/// re-parsed piece shows as the token that follows it.
+pub(crate) fn syntax_diagnostic(error: &Error<Rule>, file: &str, offset: usize) -> Diagnostic {
+    let position = match error.location {
+        InputLocation::Pos(p) => p,
+        InputLocation::Span((start, _)) => start,
+    };
+    let mut expected: Vec<String> = match &error.variant {
+        ErrorVariant::ParsingError { positives, .. } => positives
+            .iter()
+            .map(|rule| phrase(*rule).to_string())
+            .filter(|p| !p.is_empty())
+            .collect(),
+        ErrorVariant::CustomError { message } => vec![message.clone()],
+    };
+    expected.sort();
+    expected.dedup();
+    // After a number, "`*` or `/`" and "`deg`" are always possible continuations;
+    // naming them hides what is actually missing.
+    let continuation = |e: &String| e == "`*` or `/`" || e == "`deg`";
+    if expected.iter().any(|e| !continuation(e)) {
+        expected.retain(|e| !continuation(e));
+    }
+    let start = offset + position;
+    let (found, width) = found_at(file, start);
+    Problem::Syntax { expected, found }.at(Span::new(start, start + width))
+}
+
+/// What is at `position` of the file, in words, and how many bytes to underline.
+/// Spaces are skipped; at a line end, so are further blank and comment lines
+/// when the line itself is complete ("found `fusion`" for a missing `}`).
+pub(crate) fn found_at(file: &str, position: usize) -> (String, usize) {
+    let rest = file.get(position..).unwrap_or("");
+    let skipped = rest.len() - rest.trim_start_matches([' ', '\t']).len();
+    let rest = &rest[skipped..];
+    let Some(first) = rest.chars().next() else {
+        return ("end of file".into(), 0);
+    };
+    if first == '\n' || first == '\r' {
+        return ("end of line".into(), 0);
+    }
+    if first.is_alphanumeric() || first == '_' || first == '.' {
+        let word: String = rest
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '.')
+            .take(40)
+            .collect();
+        return (format!("`{word}`"), word.len());
+    }
+    (format!("`{}`", first.escape_debug()), first.len_utf8())
+}
+
+fn phrase(rule: Rule) -> &'static str {
+    use Rule::*;
+    match rule {
+        EOI => "end of file",
+        lbrace | term_block => "`{`",
+        rbrace => "`}`",
+        lparen => "`(`",
+        rparen => "`)`",
+        lbrack | universe => "`[`",
+        rbrack => "`]`",
+        comma => "`,`",
+        colon => "`:`",
+        equals => "`=`",
+        arrow => "`=>`",
+        greater => "`>`",
+        name | ident => "a name",
+        number | factor | float | minus | kw_pi => "a number",
+        degrees => "`deg`",
+        mul_op => "`*` or `/`",
+        kw_terms => "`terms`",
+        kw_input => "`input`",
+        kw_output => "`output`",
+        kw_behaviour => "`behaviour`",
+        kw_fusion => "`fusion`",
+        kw_in => "`in`",
+        kw_step | step_clause => "`step`",
+        kw_uses | uses_clause => "`uses`",
+        kw_threshold | threshold_stmt => "`threshold`",
+        kw_table | table => "`table`",
+        kw_rule | rule_stmt => "`rule`",
+        kw_if => "`if`",
+        kw_then => "`then`",
+        kw_and => "`and`",
+        kw_or => "`or`",
+        kw_not => "`not`",
+        kw_is => "`is`",
+        kw_with | weight_clause => "`with`",
+        kw_priority | priority_stmt => "`priority`",
+        kw_tolerance | tolerance_stmt => "`tolerance`",
+        kw_tiebreak | tiebreak_stmt => "`tiebreak`",
+        item_keyword | term_set | input_decl | output_decl | behaviour | fusion => {
+            "an item (`terms`, `input`, `output`, `behaviour` or `fusion`)"
+        }
+        term_def => "a term definition `NAME = shape(...)`",
+        shape => "a shape",
+        columns => "`(`",
+        row | cells => "a row `cells => cells`",
+        cell | dont_care => "a term or `-`",
+        row_label => "a rule label",
+        expr | conjunction | negation | is_test => "a condition `VARIABLE is TERM`",
+        consequent => "a conclusion `VARIABLE is TERM`",
+        // The catch-alls fail only where a real statement could not start
+        // either; the statements themselves are already among the positives.
+        bad_behaviour_stmt | bad_fusion_stmt | bad_term_def | bad_row => "",
+        item_alone => "an item (`terms`, `input`, `output`, `behaviour` or `fusion`)",
+        term_def_alone => "a term definition `NAME = shape(...)`",
+        behaviour_stmt_alone => "`threshold`, `table` or `rule`",
+        row_alone => "a row `cells => cells`",
+        fusion_stmt_alone => "`priority`, `tolerance` or `tiebreak`",
+        // Silent rules and entry points never reach an error report; a phrase anyway.
+        _ => "a statement",
+    }
+}

@@ -1,0 +1,82 @@
+//! Stage 1: text -> syntax tree with byte spans. The only module that names pest.
+//!
+//! `parse` never fails and never panics: it returns the tree of everything that
+//! parsed and one diagnostic per broken piece. Broken statements and items are
+//! swallowed by the grammar's `bad_*` rules and re-parsed alone for a precise
+//! message, so every syntax error of a file is reported in one run.
+
+pub mod ast;
+mod build;
+mod errors;
+mod grammar;
+
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::source::Span;
+use ast::File;
+use grammar::{BbfmParser, Rule};
+use pest::Parser;
+
+/// Brackets nested deeper than this are refused before parsing, so that no
+/// input can exhaust the stack of the recursive-descent parser.
+pub const MAX_NESTING: usize = 64;
+
+/// Parses a whole file.
+pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
+    if let Some(too_deep) = nesting_error(text) {
+        return (File::default(), vec![too_deep]);
+    }
+    let mut builder = build::Builder::new(text);
+    match BbfmParser::parse(Rule::file, text) {
+        Ok(mut pairs) => {
+            let file = pairs.next().map(|p| builder.file(p)).unwrap_or_default();
+            (file, builder.diagnostics)
+        }
+        // The top rule accepts any text, so this is a grammar defect; still report it.
+        Err(error) => (
+            File::default(),
+            vec![errors::syntax_diagnostic(&error, text, 0)],
+        ),
+    }
+}
+
+/// Re-parses a swallowed piece of `file` (starting at byte `offset`) with the
+/// rule for its kind and reports why it failed.
+fn reparse(rule: Rule, file: &str, piece: &str, offset: usize) -> Diagnostic {
+    match BbfmParser::parse(rule, piece) {
+        Err(error) => errors::syntax_diagnostic(&error, file, offset),
+        // Valid alone but not where it stands (e.g. a row outside a table).
+        Ok(_) => {
+            let (found, width) = errors::found_at(file, offset);
+            Problem::Syntax {
+                expected: vec!["a statement that belongs in this block".into()],
+                found,
+            }
+            .at(Span::new(offset, offset + width))
+        }
+    }
+}
+
+/// The first bracket nested deeper than `MAX_NESTING`, ignoring comments.
+fn nesting_error(text: &str) -> Option<Diagnostic> {
+    let mut depth = 0usize;
+    let mut in_comment = false;
+    for (i, c) in text.char_indices() {
+        match c {
+            '\n' => in_comment = false,
+            '#' => in_comment = true,
+            _ if in_comment => {}
+            '(' | '[' | '{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(i, i + 1)));
+                }
+            }
+            ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,95 @@
+use super::ast::*;
+use super::parse;
+
+fn ok(text: &str) -> File {
+    let (file, diagnostics) = parse(text);
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    file
+}
+
+#[test]
+fn parses_numbers_with_pi_degrees_and_signs() {
+    let file = ok("input a in [-pi, 3*pi/4] { Z = gaussian(30deg, -1e-1) }");
+    let Item::Variable(v) = &file.items[0] else {
+        panic!("a variable")
+    };
+    assert_eq!(v.min.value, -std::f64::consts::PI);
+    assert!((v.max.value - 3.0 * std::f64::consts::PI / 4.0).abs() < 1e-15);
+    let TermSource::Inline(terms) = &v.terms else {
+        panic!("inline terms")
+    };
+    assert!((terms[0].args[0].value - std::f64::consts::PI / 6.0).abs() < 1e-15);
+    assert_eq!(terms[0].args[1].value, -0.1);
+}
+
+#[test]
+fn parses_a_table_with_labels_and_dont_cares() {
+    let file = ok(
+        "behaviour b {\n  threshold 0.1\n  table (x, y) => (u) {\n    1: N - => S  # c\n    M F => L\n  }\n}\n",
+    );
+    let Item::Behaviour(b) = &file.items[0] else {
+        panic!("a behaviour")
+    };
+    let BehaviourStatement::Table(t) = &b.statements[1] else {
+        panic!("a table")
+    };
+    assert_eq!(t.rows.len(), 2);
+    assert_eq!(t.rows[0].label.as_ref().map(|l| l.text.as_str()), Some("1"));
+    assert!(matches!(t.rows[0].conditions[1], Cell::DontCare(_)));
+    assert_eq!(t.rows[1].label, None);
+}
+
+#[test]
+fn parses_rule_statements_with_precedence() {
+    let file = ok(
+        "behaviour b { rule r: if x is A or not y is B and (z is not C) then u is S, w is T with 0.5 }",
+    );
+    let Item::Behaviour(b) = &file.items[0] else {
+        panic!("a behaviour")
+    };
+    let BehaviourStatement::Rule(r) = &b.statements[0] else {
+        panic!("a rule")
+    };
+    let Expr::Or(parts) = &r.antecedent else {
+        panic!("or at the top: {:?}", r.antecedent)
+    };
+    assert!(matches!(&parts[1], Expr::And(inner) if inner.len() == 2));
+    assert_eq!(r.consequents.len(), 2);
+    assert_eq!(r.weight.map(|w| w.value), Some(0.5));
+}
+
+#[test]
+fn reports_every_broken_row_and_item() {
+    let text = "behaviour b {\n  table (x) => (u) {\n    N => \n    M => S\n    N N = S\n  }\n}\ninput x in [0 1] uses d\noutput u in [0, 1] step 0.1 { S = gaussian(0, 1) }\n";
+    let (file, diagnostics) = parse(text);
+    assert_eq!(diagnostics.len(), 3, "{diagnostics:#?}");
+    assert!(diagnostics.iter().all(|d| d.code == "E0001"));
+    // The good parts are still there.
+    assert_eq!(file.items.len(), 2);
+}
+
+#[test]
+fn errors_name_tokens_not_rules() {
+    let (_, diagnostics) = parse("input x in [0 1] uses d\n");
+    assert_eq!(
+        diagnostics[0].message, "expected `,`, found `1`",
+        "{diagnostics:#?}"
+    );
+}
+
+#[test]
+fn deep_nesting_is_refused() {
+    let text = format!(
+        "behaviour b {{ rule r: if {}x is A{} then u is S }}",
+        "(".repeat(10_000),
+        ")".repeat(10_000)
+    );
+    let (_, diagnostics) = parse(&text);
+    assert_eq!(diagnostics[0].code, "E0003");
+}
+
+#[test]
+fn empty_and_comment_only_files_parse() {
+    assert!(ok("").items.is_empty());
+    assert!(ok("# nothing\n\n   # here\n").items.is_empty());
+}
