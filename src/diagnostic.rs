@@ -12,6 +12,8 @@ use serde::Serialize;
 pub enum Severity {
     Error,
     Warning,
+    /// A hint: shown, never fails a run.
+    Note,
 }
 
 /// One finding, ready to render.

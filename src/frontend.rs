@@ -38,6 +38,22 @@ pub fn analyse(source: &SourceFile) -> Analysis {
     }
 }
 
+/// Whether the IR is whole enough to compile for the linter despite errors:
+/// syntax and name errors drop the broken pieces and leave a consistent IR,
+/// but bad numbers or a missing output step do not.
+pub fn lintable(analysis: &Analysis) -> bool {
+    analysis
+        .diagnostics
+        .iter()
+        .filter(|d| d.is_error())
+        .all(|d| !d.code.starts_with("E02") && d.code != "E0119")
+}
+
+/// Tables for the linter: built when `lintable` holds.
+pub fn compile_for_lint(analysis: &Analysis) -> Option<Tables> {
+    lintable(analysis).then(|| compile(&analysis.controller))
+}
+
 /// The checked IR and its tables, or every diagnostic if there is an error.
 pub fn build(source: &SourceFile) -> Result<(Controller, Tables), Vec<Diagnostic>> {
     let analysis = analyse(source);

@@ -13,6 +13,7 @@ pub mod diagnostic;
 pub mod engine;
 pub mod frontend;
 pub mod ir;
+pub mod lint;
 pub mod membership;
 pub mod reference;
 pub mod render;

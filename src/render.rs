@@ -29,7 +29,10 @@ pub fn summary(file: &SourceFile, diagnostics: &[Diagnostic]) -> Option<String> 
         .iter()
         .filter(|d| d.severity == Severity::Error)
         .count();
-    let warnings = diagnostics.len() - errors;
+    let warnings = diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Warning)
+        .count();
     let plural = |n: usize, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
     match (errors, warnings) {
         (0, 0) => None,
@@ -53,6 +56,7 @@ fn render_one(file: &SourceFile, diagnostic: &Diagnostic) -> String {
     let severity = match diagnostic.severity {
         Severity::Error => codespan_reporting::diagnostic::Severity::Error,
         Severity::Warning => codespan_reporting::diagnostic::Severity::Warning,
+        Severity::Note => codespan_reporting::diagnostic::Severity::Note,
     };
     let mut labels = vec![
         Label::primary((), view.clamp(diagnostic.span.range())).with_message(&diagnostic.label),
@@ -89,6 +93,7 @@ fn severity_word(severity: Severity) -> &'static str {
     match severity {
         Severity::Error => "error",
         Severity::Warning => "warning",
+        Severity::Note => "note",
     }
 }
 

@@ -7,6 +7,7 @@ mod default_job;
 mod dump;
 mod eval;
 mod files;
+mod lint;
 mod table_input;
 
 use clap::{Parser, Subcommand};
@@ -41,6 +42,10 @@ enum Command {
     },
     /// Evaluate one decision (--set) or one per CSV row (--csv).
     Eval(eval::EvalArgs),
+    /// Lint rule files: find what is wrong with a controller before it runs.
+    Lint(lint::LintArgs),
+    /// Explain a lint code (L001...) or name.
+    Explain { code: String },
     /// Print the IR of a rule file as JSON.
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
@@ -60,6 +65,8 @@ pub fn main() -> ExitCode {
         None => default_job::run(),
         Some(Command::Check { files }) => check::run(&files),
         Some(Command::Eval(args)) => eval::run(&args),
+        Some(Command::Lint(args)) => lint::run(&args),
+        Some(Command::Explain { code }) => lint::explain(&code),
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
     };

@@ -220,6 +220,34 @@ fn node(antecedent: &Antecedent, term_offset: &dyn Fn(usize) -> usize) -> Node {
     }
 }
 
+impl Condition {
+    /// The truth degree of the condition given every input term's membership
+    /// (flat, as `Tables::input_terms`): min for and, max for or, 1 - x for not.
+    pub fn truth(&self, memberships: &[f64]) -> f64 {
+        match self {
+            Condition::AllOf(terms) => terms.iter().map(|&t| memberships[t]).fold(1.0, f64::min),
+            Condition::Expression(node) => node.truth(memberships),
+        }
+    }
+}
+
+impl Node {
+    pub fn truth(&self, memberships: &[f64]) -> f64 {
+        match self {
+            Node::Term(t) => memberships[*t],
+            Node::Not(inner) => 1.0 - inner.truth(memberships),
+            Node::And(parts) => parts
+                .iter()
+                .map(|p| p.truth(memberships))
+                .fold(1.0, f64::min),
+            Node::Or(parts) => parts
+                .iter()
+                .map(|p| p.truth(memberships))
+                .fold(0.0, f64::max),
+        }
+    }
+}
+
 impl Tables {
     /// Bytes held by the lookup tables (grids, samples, terms), for size reports.
     pub fn table_bytes(&self) -> usize {

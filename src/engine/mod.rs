@@ -11,7 +11,7 @@ mod trace;
 pub use fusion::select;
 pub use trace::{BehaviourTrace, InputTrace, OutputTrace, RuleTrace, Stage, StageOutcome, Trace};
 
-use crate::compile::{Condition, Node, Tables};
+use crate::compile::Tables;
 use std::sync::Arc;
 
 /// Why a set of input values cannot be decided on.
@@ -143,7 +143,7 @@ impl Engine {
             let strengths = &mut self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
             let mut strongest = 0.0f64;
             for (strength, rule) in strengths.iter_mut().zip(&behaviour.rules) {
-                *strength = rule.weight * condition(&rule.condition, &self.memberships);
+                *strength = rule.weight * rule.condition.truth(&self.memberships);
                 strongest = strongest.max(*strength);
             }
             self.max_strength[b] = strongest;
@@ -189,29 +189,6 @@ impl Engine {
             &mut self.remaining,
             stages,
         )
-    }
-}
-
-/// The truth degree of a rule's condition.
-fn condition(condition: &Condition, memberships: &[f64]) -> f64 {
-    match condition {
-        Condition::AllOf(terms) => terms.iter().map(|&t| memberships[t]).fold(1.0, f64::min),
-        Condition::Expression(node) => evaluate(node, memberships),
-    }
-}
-
-fn evaluate(node: &Node, memberships: &[f64]) -> f64 {
-    match node {
-        Node::Term(t) => memberships[*t],
-        Node::Not(inner) => 1.0 - evaluate(inner, memberships),
-        Node::And(parts) => parts
-            .iter()
-            .map(|p| evaluate(p, memberships))
-            .fold(1.0, f64::min),
-        Node::Or(parts) => parts
-            .iter()
-            .map(|p| evaluate(p, memberships))
-            .fold(0.0, f64::max),
     }
 }
 

@@ -304,8 +304,17 @@ impl Lowering {
         let mut threshold_seen = false;
         let mut rules = Vec::new();
         let mut rule_spans: Vec<(String, crate::source::Span)> = Vec::new();
+        let mut partial = false;
+        let mut allow = Vec::new();
         for statement in &b.statements {
             match statement {
+                ast::BehaviourStatement::Partial { span } => {
+                    if partial {
+                        self.error(Problem::RepeatedSetting { setting: "partial" }.at(*span));
+                    }
+                    partial = true;
+                }
+                ast::BehaviourStatement::Allow { lints } => allow.extend(lint_names(lints)),
                 ast::BehaviourStatement::Threshold { value, span } => {
                     if threshold_seen {
                         self.error(
@@ -341,6 +350,8 @@ impl Lowering {
             threshold,
             operators: Operators::default(),
             rules,
+            partial,
+            allow,
             span: b.name.span,
             threshold_span,
         }
@@ -498,16 +509,19 @@ impl Lowering {
             for (cell, column) in row.conclusions.iter().zip(&output_columns) {
                 match (cell, column) {
                     (ast::Cell::Term(term), Some(output)) => {
-                        match self.term_ref(term, *output, ast::Role::Output, inputs, outputs) {
-                            Some(t) => consequents.push(Consequent {
+                        // A conclusion that does not resolve is dropped but
+                        // the rule is kept: the file has an error and is never
+                        // compiled for use, but the linter still sees the rule.
+                        if let Some(t) =
+                            self.term_ref(term, *output, ast::Role::Output, inputs, outputs)
+                        {
+                            consequents.push(Consequent {
                                 output: *output,
                                 term: t,
-                            }),
-                            None => ok = false,
+                            });
                         }
                     }
-                    (ast::Cell::Term(_), None) => ok = false,
-                    (ast::Cell::DontCare(_), _) => {}
+                    (ast::Cell::Term(_), None) | (ast::Cell::DontCare(_), _) => {}
                 }
             }
             if ok {
@@ -516,6 +530,7 @@ impl Lowering {
                     antecedent: Antecedent::And(conditions),
                     consequents,
                     weight: 1.0,
+                    allow: lint_names(&row.allow),
                     span: row.span,
                     weight_span: row.span,
                 });
@@ -615,6 +630,7 @@ impl Lowering {
             antecedent: antecedent.expect("checked above"),
             consequents,
             weight,
+            allow: lint_names(&rule.allow),
             span: rule.span,
             weight_span: rule.weight.map(|w| w.span).unwrap_or(rule.span),
         })
@@ -808,4 +824,14 @@ impl Lowering {
         }
         ranked
     }
+}
+
+fn lint_names(names: &[ast::Name]) -> Vec<LintName> {
+    names
+        .iter()
+        .map(|n| LintName {
+            name: n.text.clone(),
+            span: n.span,
+        })
+        .collect()
 }

@@ -71,10 +71,25 @@ pub struct Behaviour {
     pub threshold: f64,
     pub operators: Operators,
     pub rules: Vec<Rule>,
+    /// Meant to be silent in parts of the input space: no coverage lint.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub partial: bool,
+    /// Lints silenced for the whole behaviour.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub allow: Vec<LintName>,
     #[serde(skip)]
     pub span: Span,
     #[serde(skip)]
     pub threshold_span: Span,
+}
+
+/// A lint name (or code) as written in `allow(...)` or `@allow(...)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct LintName {
+    pub name: String,
+    #[serde(skip)]
+    pub span: Span,
 }
 
 impl Behaviour {
@@ -120,6 +135,9 @@ pub struct Rule {
     pub consequents: Vec<Consequent>,
     /// Scales the rule's strength; 1 unless written `with W`.
     pub weight: f64,
+    /// Lints silenced for this rule.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub allow: Vec<LintName>,
     #[serde(skip)]
     pub span: Span,
     #[serde(skip)]

@@ -93,7 +93,17 @@ pub struct Behaviour {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum BehaviourStatement {
-    Threshold { value: Number, span: Span },
+    Threshold {
+        value: Number,
+        span: Span,
+    },
+    Partial {
+        span: Span,
+    },
+    /// `allow(lint, ...)` for the whole behaviour.
+    Allow {
+        lints: Vec<Name>,
+    },
     Table(Table),
     Rule(RuleStatement),
 }
@@ -110,6 +120,8 @@ pub struct Table {
 /// `LABEL: cells => cells`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
+    /// Lints silenced for this row by `@allow(...)` lines before it.
+    pub allow: Vec<Name>,
     pub label: Option<Name>,
     pub conditions: Vec<Cell>,
     pub conclusions: Vec<Cell>,
@@ -136,6 +148,7 @@ impl Cell {
 /// `rule LABEL: if EXPR then v is T, ... (with W)?`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RuleStatement {
+    pub allow: Vec<Name>,
     pub label: Option<Name>,
     pub antecedent: Expr,
     pub consequents: Vec<(Name, Name)>,

@@ -195,6 +195,12 @@ impl<'t> Builder<'t> {
                         });
                     }
                 }
+                Rule::partial_stmt => {
+                    statements.push(BehaviourStatement::Partial { span: span(&part) })
+                }
+                Rule::allow_stmt => statements.push(BehaviourStatement::Allow {
+                    lints: lint_names(part),
+                }),
                 Rule::table => statements.push(BehaviourStatement::Table(self.table(part))),
                 Rule::rule_stmt => {
                     statements.push(BehaviourStatement::Rule(self.rule_statement(part)))
@@ -217,9 +223,15 @@ impl<'t> Builder<'t> {
         let inputs = columns(inner.next().expect("grammar: table has input columns"));
         let outputs = columns(inner.next().expect("grammar: table has output columns"));
         let mut rows = Vec::new();
+        let mut pending_allow = Vec::new();
         for part in inner {
             match part.as_rule() {
-                Rule::row => rows.push(row(part)),
+                Rule::allow_attribute => pending_allow.extend(lint_names(part)),
+                Rule::row => {
+                    let mut row = row(part);
+                    row.allow = std::mem::take(&mut pending_allow);
+                    rows.push(row);
+                }
                 Rule::bad_row => self.swallowed(part, Rule::row_alone),
                 _ => {}
             }
@@ -238,8 +250,10 @@ impl<'t> Builder<'t> {
         let mut antecedent = None;
         let mut consequents = Vec::new();
         let mut weight = None;
+        let mut allow = Vec::new();
         for part in parts(pair) {
             match part.as_rule() {
+                Rule::allow_attribute => allow = lint_names(part),
                 Rule::row_label => label = Some(name(part)),
                 Rule::expr => antecedent = Some(expr(part)),
                 Rule::consequent => {
@@ -253,6 +267,7 @@ impl<'t> Builder<'t> {
             }
         }
         RuleStatement {
+            allow,
             label,
             antecedent: antecedent.unwrap_or(Expr::And(Vec::new())),
             consequents,
@@ -303,6 +318,15 @@ impl<'t> Builder<'t> {
     }
 }
 
+/// The lint names of an `allow(...)` statement or `@allow(...)` attribute.
+fn lint_names(pair: Pair<Rule>) -> Vec<Name> {
+    pair.into_inner()
+        .flatten()
+        .filter(|p| p.as_rule() == Rule::lint_name)
+        .map(name)
+        .collect()
+}
+
 /// The keyword and name a broken item starts with, if it starts like an item.
 fn broken_item(text: &str) -> Option<BrokenItem> {
     let mut words = text
@@ -351,6 +375,7 @@ fn row(pair: Pair<Rule>) -> Row {
     let (conditions, conditions_span) = sides.next().unwrap_or_default();
     let (conclusions, conclusions_span) = sides.next().unwrap_or_default();
     Row {
+        allow: Vec::new(),
         label,
         conditions,
         conclusions,

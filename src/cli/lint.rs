@@ -1,0 +1,162 @@
+//! `bbfm lint FILE... [--format text|json] [--deny warnings|CODE] [--allow CODE] [--warn CODE]`
+//! and `bbfm explain CODE`.
+
+use super::files::{read_source, report};
+use super::{INPUT_ERRORS, OK, USAGE};
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::lint::{self, Level, Options};
+use crate::source::SourceFile;
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct LintArgs {
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+    /// `warnings` turns every warning into an error; a lint code or name denies that lint.
+    #[arg(long, value_name = "warnings|CODE")]
+    deny: Vec<String>,
+    /// Silence a lint (code like L005 or name like coverage-gap).
+    #[arg(long, value_name = "CODE")]
+    allow: Vec<String>,
+    /// Report a lint as a warning.
+    #[arg(long, value_name = "CODE")]
+    warn: Vec<String>,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Text,
+    Json,
+}
+
+/// The options from the arguments, or a message naming the unknown lint.
+fn options(args: &LintArgs) -> Result<Options, String> {
+    let mut options = Options::default();
+    let mut set = |codes: &[String], level: Level| -> Result<(), String> {
+        for code in codes {
+            if level == Level::Deny && code == "warnings" {
+                options.deny_warnings = true;
+                continue;
+            }
+            let lint = lint::find(code).ok_or_else(|| {
+                let names = lint::LINTS.iter().map(|l| l.name);
+                match crate::suggest::closest(code, names) {
+                    Some(near) => format!("`{code}` is not a lint; did you mean `{near}`?"),
+                    None => format!(
+                        "`{code}` is not a lint; `bbfm explain L001` ... `L016` describe them"
+                    ),
+                }
+            })?;
+            options.overrides.push((lint.code, level));
+        }
+        Ok(())
+    };
+    set(&args.allow, Level::Allow)?;
+    set(&args.warn, Level::Warn)?;
+    set(&args.deny, Level::Deny)?;
+    Ok(options)
+}
+
+/// Front-end diagnostics and lint findings of one file.
+pub fn lint_file(source: &SourceFile, options: &Options) -> Vec<Diagnostic> {
+    let analysis = crate::frontend::analyse(source);
+    let mut diagnostics = analysis.diagnostics.clone();
+    if let Some(tables) = crate::frontend::compile_for_lint(&analysis) {
+        diagnostics.extend(lint::lint(&analysis.controller, &tables, options));
+    }
+    crate::diagnostic::sort(&mut diagnostics);
+    diagnostics
+}
+
+pub fn run(args: &LintArgs) -> u8 {
+    let options = match options(args) {
+        Ok(options) => options,
+        Err(message) => {
+            eprintln!("error: {message}");
+            return USAGE;
+        }
+    };
+    let mut code = OK;
+    let mut json = Vec::new();
+    for path in &args.files {
+        let source = match read_source(path) {
+            Ok(source) => source,
+            Err(c) => {
+                code = code.max(c);
+                continue;
+            }
+        };
+        let diagnostics = lint_file(&source, &options);
+        if diagnostics.iter().any(|d| d.severity == Severity::Error) {
+            code = code.max(INPUT_ERRORS);
+        }
+        match args.format {
+            Format::Text => {
+                report(&source, &diagnostics);
+                if diagnostics.is_empty() {
+                    println!("{}: no findings", source.name);
+                }
+            }
+            Format::Json => json.push(file_json(&source, &diagnostics)),
+        }
+    }
+    if args.format == Format::Json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json).unwrap_or_default()
+        );
+    }
+    code
+}
+
+fn file_json(source: &SourceFile, diagnostics: &[Diagnostic]) -> serde_json::Value {
+    let items: Vec<serde_json::Value> = diagnostics
+        .iter()
+        .map(|d| {
+            let (line, column) = source.line_col(d.span.start);
+            let (end_line, end_column) = source.line_col(d.span.end);
+            serde_json::json!({
+                "severity": d.severity,
+                "code": d.code,
+                "name": d.name,
+                "message": d.message,
+                "label": d.label,
+                "help": d.help,
+                "line": line,
+                "column": column,
+                "end_line": end_line,
+                "end_column": end_column,
+            })
+        })
+        .collect();
+    serde_json::json!({ "file": source.name, "diagnostics": items })
+}
+
+/// `bbfm explain CODE`: a lint's documentation.
+pub fn explain(code: &str) -> u8 {
+    match lint::find(code) {
+        Some(lint) => {
+            let level = match lint.default {
+                Level::Allow => "allowed",
+                Level::Hint => "a hint",
+                Level::Warn => "a warning",
+                Level::Deny => "an error",
+            };
+            println!(
+                "{} {}: {}\n\nBy default {level}.\n\n{}",
+                lint.code, lint.name, lint.summary, lint.doc
+            );
+            OK
+        }
+        None => {
+            eprintln!("error: `{code}` is not a lint code or name; the lints are:");
+            for lint in lint::LINTS {
+                eprintln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
+            }
+            USAGE
+        }
+    }
+}

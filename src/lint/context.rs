@@ -1,0 +1,347 @@
+//! What every lint needs: the IR, the compiled tables, the settings, and
+//! each input's universe sampled on a fine grid and on a coarse one.
+//!
+//! The fine grid (per variable, `FINE_INTERVALS` equal steps plus every
+//! term's landmarks) serves lints about single variables; the coarse grid
+//! (`COARSE_INTERVALS` equal steps plus landmarks) is the one whose product
+//! the coverage lints walk. Landmarks are the points where a term changes
+//! character: a Gaussian's centre and centre +- 1 and 2 sigma, a sigmoid's
+//! inflection and inflection +- 2/|slope|, the corners of triangles and
+//! trapezoids, both ends and the middle of S and Z shapes, a singleton's point.
+
+use crate::compile::Tables;
+use crate::ir::{Antecedent, Controller, Rule, Variable};
+use crate::membership::Shape;
+
+/// Equal steps of the fine per-variable grid.
+pub const FINE_INTERVALS: usize = 400;
+/// Equal steps of the coarse grid used for products of inputs.
+pub const COARSE_INTERVALS: usize = 8;
+
+/// Numbers the lints compare against, with their defaults.
+#[derive(Debug, Clone, Copy)]
+pub struct Settings {
+    /// A rule "fires" when its strength exceeds this.
+    pub epsilon: f64,
+    /// Graded conflict: conditions overlap at least this much...
+    pub overlap: f64,
+    /// ... while the consequents overlap at most this much.
+    pub consequent_overlap: f64,
+    /// Two terms are nearly identical when they never differ by more than this.
+    pub near_identical: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            epsilon: 0.01,
+            overlap: 0.6,
+            consequent_overlap: 0.1,
+            near_identical: 0.05,
+        }
+    }
+}
+
+/// One variable's universe sampled, with every term's membership at each point.
+#[derive(Debug, Clone)]
+pub struct Sampled {
+    pub points: Vec<f64>,
+    /// `memberships[term][k]`.
+    pub memberships: Vec<Vec<f64>>,
+    /// The term with the highest membership at each sample (the first on ties).
+    dominant: Vec<usize>,
+}
+
+impl Sampled {
+    fn new(variable: &Variable, intervals: usize) -> Sampled {
+        let mut points: Vec<f64> = (0..=intervals)
+            .map(|k| variable.min + (variable.max - variable.min) * k as f64 / intervals as f64)
+            .collect();
+        for term in &variable.terms {
+            points.extend(
+                landmarks(&term.shape)
+                    .into_iter()
+                    .filter(|p| (variable.min..=variable.max).contains(p)),
+            );
+        }
+        points.sort_by(f64::total_cmp);
+        points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        Sampled::at(variable, points)
+    }
+
+    /// A variable sampled at the given points.
+    pub fn at(variable: &Variable, points: Vec<f64>) -> Sampled {
+        let memberships: Vec<Vec<f64>> = variable
+            .terms
+            .iter()
+            .map(|t| points.iter().map(|&x| t.shape.membership(x)).collect())
+            .collect();
+        let dominant = (0..points.len())
+            .map(|k| {
+                let mut best = 0;
+                for t in 1..memberships.len() {
+                    if memberships[t][k] > memberships[best][k] {
+                        best = t;
+                    }
+                }
+                best
+            })
+            .collect();
+        Sampled {
+            points,
+            memberships,
+            dominant,
+        }
+    }
+
+    /// The term with the highest membership at sample `k` (the first on ties).
+    pub fn dominant(&self, k: usize) -> usize {
+        self.dominant.get(k).copied().unwrap_or(0)
+    }
+
+    /// sup over the samples of min(term a, term b), and where it is reached.
+    pub fn overlap(&self, a: usize, b: usize) -> (f64, f64) {
+        let mut best = (0.0, self.points.first().copied().unwrap_or(0.0));
+        for (k, &x) in self.points.iter().enumerate() {
+            let m = self.memberships[a][k].min(self.memberships[b][k]);
+            if m > best.0 {
+                best = (m, x);
+            }
+        }
+        best
+    }
+
+    /// Where a term sits: the middle of the samples where it reaches its
+    /// maximum (a shoulder's plateau, a bell's centre).
+    pub fn position(&self, term: usize) -> f64 {
+        let (top, _) = self.peak(term);
+        let at_top: Vec<f64> = self
+            .points
+            .iter()
+            .zip(&self.memberships[term])
+            .filter(|(_, m)| **m >= top - 1e-9)
+            .map(|(x, _)| *x)
+            .collect();
+        match (at_top.first(), at_top.last()) {
+            (Some(a), Some(b)) => 0.5 * (a + b),
+            _ => 0.0,
+        }
+    }
+
+    /// The terms ordered by position, as term indices.
+    pub fn order(&self) -> Vec<usize> {
+        let mut order: Vec<usize> = (0..self.memberships.len()).collect();
+        order.sort_by(|a, b| self.position(*a).total_cmp(&self.position(*b)));
+        order
+    }
+
+    /// sup of a term over the samples, and where it is reached.
+    pub fn peak(&self, term: usize) -> (f64, f64) {
+        let mut best = (f64::NEG_INFINITY, 0.0);
+        for (k, &x) in self.points.iter().enumerate() {
+            if self.memberships[term][k] > best.0 {
+                best = (self.memberships[term][k], x);
+            }
+        }
+        best
+    }
+}
+
+/// Points where a shape changes character.
+pub fn landmarks(shape: &Shape) -> Vec<f64> {
+    match *shape {
+        Shape::Gaussian { center, sigma } => (-2..=2).map(|k| center + k as f64 * sigma).collect(),
+        Shape::Sigmoid { slope, inflection } => {
+            let w = 2.0 / slope.abs();
+            vec![inflection - w, inflection, inflection + w]
+        }
+        Shape::Triangle { a, b, c } => vec![a, 0.5 * (a + b), b, 0.5 * (b + c), c],
+        Shape::Trapezoid { a, b, c, d } => vec![a, 0.5 * (a + b), b, c, 0.5 * (c + d), d],
+        Shape::ZShape { start, end } | Shape::SShape { start, end } => {
+            vec![start, 0.5 * (start + end), end]
+        }
+        Shape::Singleton { at } => vec![at],
+    }
+}
+
+/// The lint's view of a controller.
+pub struct Context<'a> {
+    pub controller: &'a Controller,
+    pub tables: &'a Tables,
+    pub settings: Settings,
+    pub fine_inputs: Vec<Sampled>,
+    pub fine_outputs: Vec<Sampled>,
+    pub coarse_inputs: Vec<Sampled>,
+}
+
+impl<'a> Context<'a> {
+    pub fn new(controller: &'a Controller, tables: &'a Tables, settings: Settings) -> Self {
+        Context {
+            controller,
+            tables,
+            settings,
+            fine_inputs: controller
+                .inputs
+                .iter()
+                .map(|v| Sampled::new(v, FINE_INTERVALS))
+                .collect(),
+            fine_outputs: controller
+                .outputs
+                .iter()
+                .map(|v| Sampled::new(v, FINE_INTERVALS))
+                .collect(),
+            coarse_inputs: controller
+                .inputs
+                .iter()
+                .map(|v| Sampled::new(v, COARSE_INTERVALS))
+                .collect(),
+        }
+    }
+
+    /// A rule's name for messages: `rule 11 of `obstacle_avoidance``.
+    pub fn rule_name(&self, behaviour: usize, rule: usize) -> String {
+        format!(
+            "rule {} of `{}`",
+            self.controller.behaviours[behaviour].rules[rule].label,
+            self.controller.behaviours[behaviour].name
+        )
+    }
+
+    /// A rule's condition as cells, one per input (`None` = don't care), when
+    /// it is a plain conjunction with at most one term per input.
+    pub fn cells(&self, rule: &Rule) -> Option<Vec<Option<usize>>> {
+        let pairs = rule.antecedent.as_conjunction()?;
+        let mut cells = vec![None; self.controller.inputs.len()];
+        for (input, term) in pairs {
+            if cells[input].replace(term).is_some() {
+                return None;
+            }
+        }
+        Some(cells)
+    }
+
+    /// Every pair of rules of a behaviour that are both plain conjunctions,
+    /// earlier first, with their cells: what the table lints compare.
+    pub fn cell_pairs(&self, behaviour: usize) -> Vec<CellPair> {
+        let rules = &self.controller.behaviours[behaviour].rules;
+        let cells: Vec<Option<Vec<Option<usize>>>> = rules.iter().map(|r| self.cells(r)).collect();
+        let mut pairs = Vec::new();
+        for (later, second) in cells.iter().enumerate() {
+            let Some(second) = second else { continue };
+            for (earlier, first) in cells[..later].iter().enumerate() {
+                if let Some(first) = first {
+                    pairs.push(CellPair {
+                        earlier,
+                        later,
+                        first: first.clone(),
+                        second: second.clone(),
+                    });
+                }
+            }
+        }
+        pairs
+    }
+
+    /// A rule's conclusion term per output (`None` where it says nothing).
+    pub fn conclusions(&self, rule: &Rule) -> Vec<Option<usize>> {
+        let mut out = vec![None; self.controller.outputs.len()];
+        for c in &rule.consequents {
+            out[c.output] = Some(c.term);
+        }
+        out
+    }
+
+    /// For each output both rules conclude on with different terms:
+    /// "`omega` Po vs LNo".
+    pub fn differing_conclusions(&self, a: &Rule, b: &Rule) -> Vec<String> {
+        self.conclusions(a)
+            .into_iter()
+            .zip(self.conclusions(b))
+            .enumerate()
+            .filter_map(|(o, pair)| match pair {
+                (Some(x), Some(y)) if x != y => {
+                    let v = &self.controller.outputs[o];
+                    Some(format!(
+                        "`{}` {} vs {}",
+                        v.name, v.terms[x].name, v.terms[y].name
+                    ))
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// `d_l is N, d_f is -` style text of cells.
+    pub fn describe_cells(&self, cells: &[Option<usize>]) -> String {
+        cells
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| {
+                c.map(|t| {
+                    format!(
+                        "{} is {}",
+                        self.controller.inputs[i].name, self.controller.inputs[i].terms[t].name
+                    )
+                })
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The inputs a behaviour's rules read, in input order.
+    pub fn inputs_of(&self, behaviour: usize) -> Vec<usize> {
+        let mut used = vec![false; self.controller.inputs.len()];
+        for rule in &self.controller.behaviours[behaviour].rules {
+            mark_inputs(&rule.antecedent, &mut used);
+        }
+        (0..used.len()).filter(|&i| used[i]).collect()
+    }
+
+    /// Whether a lint is silenced for a behaviour (and optionally one of its rules).
+    pub fn allowed(&self, lint: &super::Lint, behaviour: usize, rule: Option<usize>) -> bool {
+        let b = &self.controller.behaviours[behaviour];
+        let matches = |names: &[crate::ir::LintName]| {
+            names
+                .iter()
+                .any(|n| n.name == lint.name || n.name == lint.code)
+        };
+        matches(&b.allow) || rule.is_some_and(|r| matches(&b.rules[r].allow))
+    }
+}
+
+/// Two conjunction rules of one behaviour and their cells (`None` = don't care).
+pub struct CellPair {
+    pub earlier: usize,
+    pub later: usize,
+    pub first: Vec<Option<usize>>,
+    pub second: Vec<Option<usize>>,
+}
+
+/// Whether `general` covers `specific`: equal where `general` has a term.
+pub fn covers(general: &[Option<usize>], specific: &[Option<usize>]) -> bool {
+    general
+        .iter()
+        .zip(specific)
+        .all(|(g, s)| g.is_none() || g == s)
+}
+
+pub fn mark_inputs(antecedent: &Antecedent, used: &mut [bool]) {
+    match antecedent {
+        Antecedent::Is { input, .. } => used[*input] = true,
+        Antecedent::Not(inner) => mark_inputs(inner, used),
+        Antecedent::And(parts) | Antecedent::Or(parts) => {
+            parts.iter().for_each(|p| mark_inputs(p, used))
+        }
+    }
+}
+
+/// Formats a value for messages: up to 4 decimals.
+pub fn num(x: f64) -> String {
+    let text = format!("{x:.4}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.into()
+    }
+}

@@ -1,0 +1,238 @@
+//! Stage 3b: the linter. Finds what is wrong with a rule base before it runs:
+//! rules that duplicate, contradict or shadow each other, gaps in coverage,
+//! dead rules, unused or malformed terms, behaviours that can never matter.
+//!
+//! Each lint lives in its own file with its documentation (What it does / Why
+//! is this bad? / Example), a stable code and a kebab-case name; [`LINTS`]
+//! lists them all. A lint reads the IR and the compiled tables through a
+//! [`Context`] and returns findings; this module applies levels, `allow`
+//! attributes and command-line overrides, and turns findings into diagnostics.
+
+mod behaviour_never_narrows;
+mod conflicting_rules;
+mod constant_behaviour;
+pub mod context;
+mod controller_coverage_gap;
+mod coverage;
+mod coverage_gap;
+mod dead_rule;
+mod discontinuous_rules;
+mod duplicate_rules;
+mod near_duplicate_terms;
+mod overlapping_conflict;
+mod shadowed_rule;
+mod term_outside_universe;
+mod term_set_gap;
+mod terms_out_of_order;
+mod unused_term;
+mod unused_variable;
+
+pub use context::{Context, Settings};
+
+use crate::compile::Tables;
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::ir::Controller;
+use crate::source::Span;
+
+/// How a lint's findings are reported.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Level {
+    /// Not reported.
+    Allow,
+    /// Reported as a note; never fails a run.
+    Hint,
+    Warn,
+    /// Reported as an error.
+    Deny,
+}
+
+/// A lint: its identity, its documentation and its check.
+pub struct Lint {
+    pub code: &'static str,
+    pub name: &'static str,
+    pub default: Level,
+    /// One line for listings.
+    pub summary: &'static str,
+    /// What it does / Why is this bad? / Example, for `bbfm explain`.
+    pub doc: &'static str,
+    pub check: fn(&Context) -> Vec<Finding>,
+}
+
+/// One thing a lint found.
+#[derive(Debug, Clone)]
+pub struct Finding {
+    pub span: Span,
+    pub message: String,
+    pub label: String,
+    pub help: Option<String>,
+    pub notes: Vec<(Span, String)>,
+    /// The behaviour (and rule) it is about, for `allow` attributes.
+    pub behaviour: Option<usize>,
+    pub rule: Option<usize>,
+}
+
+impl Finding {
+    pub fn new(span: Span, message: impl Into<String>, label: impl Into<String>) -> Self {
+        Finding {
+            span,
+            message: message.into(),
+            label: label.into(),
+            help: None,
+            notes: Vec::new(),
+            behaviour: None,
+            rule: None,
+        }
+    }
+
+    pub fn help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+
+    pub fn note(mut self, span: Span, text: impl Into<String>) -> Self {
+        self.notes.push((span, text.into()));
+        self
+    }
+
+    pub fn about(mut self, behaviour: usize, rule: Option<usize>) -> Self {
+        self.behaviour = Some(behaviour);
+        self.rule = rule;
+        self
+    }
+}
+
+/// Every lint, in code order.
+pub const LINTS: &[Lint] = &[
+    duplicate_rules::LINT,
+    conflicting_rules::LINT,
+    overlapping_conflict::LINT,
+    shadowed_rule::LINT,
+    coverage_gap::LINT,
+    controller_coverage_gap::LINT,
+    dead_rule::LINT,
+    unused_term::LINT,
+    unused_variable::LINT,
+    term_set_gap::LINT,
+    term_outside_universe::LINT,
+    near_duplicate_terms::LINT,
+    terms_out_of_order::LINT,
+    constant_behaviour::LINT,
+    behaviour_never_narrows::LINT,
+    discontinuous_rules::LINT,
+];
+
+/// The pseudo-lint for `allow(...)` naming no lint.
+pub const UNKNOWN_LINT: Lint = Lint {
+    code: "L000",
+    name: "unknown-lint",
+    default: Level::Warn,
+    summary: "an allow attribute names no lint",
+    doc: "What it does: reports `allow(...)` and `@allow(...)` entries that name no lint.\n\nWhy is this bad? A misspelt lint name silences nothing, so the warning it was meant to silence comes back and the attribute misleads the reader.\n\nExample: `@allow(conflicting-rule)` (missing the final `s`).",
+    check: unknown_lints,
+};
+
+/// A lint by code (`L002`) or name (`conflicting-rules`).
+pub fn find(code_or_name: &str) -> Option<&'static Lint> {
+    LINTS
+        .iter()
+        .chain(std::iter::once(&UNKNOWN_LINT))
+        .find(|l| l.code.eq_ignore_ascii_case(code_or_name) || l.name == code_or_name)
+}
+
+/// Levels from the command line, applied in order over the defaults.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    pub overrides: Vec<(&'static str, Level)>,
+    /// `--deny warnings`: warnings become errors.
+    pub deny_warnings: bool,
+    pub settings: Settings,
+}
+
+impl Options {
+    fn level(&self, lint: &Lint) -> Level {
+        let level = self
+            .overrides
+            .iter()
+            .rev()
+            .find(|(code, _)| *code == lint.code)
+            .map(|(_, level)| *level)
+            .unwrap_or(lint.default);
+        if self.deny_warnings && level == Level::Warn {
+            Level::Deny
+        } else {
+            level
+        }
+    }
+}
+
+/// Runs every lint that is not allowed and returns its findings as diagnostics.
+pub fn lint(controller: &Controller, tables: &Tables, options: &Options) -> Vec<Diagnostic> {
+    let context = Context::new(controller, tables, options.settings);
+    let mut diagnostics = Vec::new();
+    for lint in LINTS.iter().chain(std::iter::once(&UNKNOWN_LINT)) {
+        let level = options.level(lint);
+        if level == Level::Allow {
+            continue;
+        }
+        for finding in (lint.check)(&context) {
+            if let Some(b) = finding.behaviour
+                && context.allowed(lint, b, finding.rule)
+            {
+                continue;
+            }
+            diagnostics.push(to_diagnostic(lint, level, finding));
+        }
+    }
+    crate::diagnostic::sort(&mut diagnostics);
+    diagnostics
+}
+
+fn to_diagnostic(lint: &Lint, level: Level, finding: Finding) -> Diagnostic {
+    Diagnostic {
+        severity: match level {
+            Level::Deny => Severity::Error,
+            Level::Warn => Severity::Warning,
+            Level::Hint | Level::Allow => Severity::Note,
+        },
+        code: lint.code,
+        name: lint.name,
+        message: finding.message,
+        span: finding.span,
+        label: finding.label,
+        notes: finding.notes,
+        help: finding.help,
+    }
+}
+
+fn unknown_lints(context: &Context) -> Vec<Finding> {
+    let mut findings = Vec::new();
+    let known = || LINTS.iter().map(|l| l.name);
+    for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
+        let names = behaviour
+            .allow
+            .iter()
+            .chain(behaviour.rules.iter().flat_map(|r| &r.allow));
+        for name in names {
+            if find(&name.name).is_none() {
+                let help = match crate::suggest::closest(&name.name, known()) {
+                    Some(near) => format!("did you mean `{near}`?"),
+                    None => "`bbfm explain CODE` lists what each lint does; `bbfm lint --help` lists the codes".into(),
+                };
+                findings.push(
+                    Finding::new(
+                        name.span,
+                        format!("`{}` is not a lint", name.name),
+                        "unknown lint",
+                    )
+                    .help(help)
+                    .about(b, None),
+                );
+            }
+        }
+    }
+    findings
+}
+
+#[cfg(test)]
+mod tests;

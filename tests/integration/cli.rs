@@ -1,0 +1,246 @@
+//! The real binary: exit codes, stdout and stderr.
+
+use super::common::root;
+use std::process::{Command, Output};
+
+fn bbfm(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bbfm"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn scratch(name: &str, contents: &[u8]) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("bbfm-cli-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(name);
+    std::fs::write(&path, contents).expect("write scratch file");
+    path
+}
+
+const PAPER_INPUTS: [&str; 12] = [
+    "--set", "d_l=4", "--set", "d_f=4", "--set", "d_r=4", "--set", "alpha=0", "--set", "rho=8",
+    "--set", "e_d=-0.1",
+];
+
+#[test]
+fn check_exit_codes() {
+    let clean = bbfm(&["check", "rules/bbfm.bbfm"]);
+    assert_eq!(clean.status.code(), Some(0), "{}", text(&clean.stderr));
+    assert!(text(&clean.stdout).contains("rules/bbfm.bbfm: ok"));
+    let broken = bbfm(&["check", "tests/data/check/many-errors.bbfm"]);
+    assert_eq!(broken.status.code(), Some(1));
+    let stderr = text(&broken.stderr);
+    assert_eq!(stderr.matches("error[E").count(), 8, "{stderr}");
+    assert!(
+        stderr.contains("--> tests/data/check/many-errors.bbfm:"),
+        "{stderr}"
+    );
+    let missing = bbfm(&["check", "no/such/file.bbfm"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(text(&missing.stderr).contains("cannot read `no/such/file.bbfm`"));
+    let usage = bbfm(&["check"]);
+    assert_eq!(usage.status.code(), Some(2));
+    let unknown = bbfm(&["frobnicate"]);
+    assert_eq!(unknown.status.code(), Some(2));
+}
+
+#[test]
+fn eval_prints_outputs_as_text_and_json() {
+    let plain = bbfm(&[&["eval", "rules/bbfm.bbfm"][..], &PAPER_INPUTS].concat());
+    assert_eq!(plain.status.code(), Some(0), "{}", text(&plain.stderr));
+    let stdout = text(&plain.stdout);
+    assert!(
+        stdout.starts_with("u = ") && stdout.contains("\nomega = "),
+        "{stdout}"
+    );
+    let json = bbfm(
+        &[
+            &["eval", "rules/bbfm.bbfm", "--json", "--trace"][..],
+            &PAPER_INPUTS,
+        ]
+        .concat(),
+    );
+    assert_eq!(json.status.code(), Some(0), "{}", text(&json.stderr));
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    assert!(
+        value["outputs"]["u"].is_f64() && value["outputs"]["omega"].is_f64(),
+        "{value}"
+    );
+    assert_eq!(
+        value["trace"]["behaviours"].as_array().map(Vec::len),
+        Some(3)
+    );
+    assert_eq!(
+        value["trace"]["outputs"][0]["stages"]
+            .as_array()
+            .map(Vec::len),
+        Some(3)
+    );
+}
+
+#[test]
+fn eval_trace_says_when_an_input_was_clamped() {
+    let mut args = vec!["eval", "rules/bbfm.bbfm", "--trace"];
+    args.extend(
+        PAPER_INPUTS
+            .iter()
+            .map(|a| if *a == "rho=8" { "rho=99" } else { a }),
+    );
+    let out = bbfm(&args);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        text(&out.stdout).contains("rho = 20  (given 99, clamped to the universe)"),
+        "{}",
+        text(&out.stdout)
+    );
+}
+
+#[test]
+fn eval_refuses_bad_values_with_the_variable_named() {
+    let nan: Vec<&str> = PAPER_INPUTS
+        .iter()
+        .map(|a| if *a == "d_f=4" { "d_f=NaN" } else { a })
+        .collect();
+    let out = bbfm(&[&["eval", "rules/bbfm.bbfm"][..], &nan].concat());
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("`d_f` is NaN"),
+        "{}",
+        text(&out.stderr)
+    );
+    let typo: Vec<&str> = PAPER_INPUTS
+        .iter()
+        .map(|a| if *a == "d_f=4" { "d_g=4" } else { a })
+        .collect();
+    let out = bbfm(&[&["eval", "rules/bbfm.bbfm"][..], &typo].concat());
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("`d_g` is not an input") && stderr.contains("did you mean `d_"),
+        "{stderr}"
+    );
+    let missing = bbfm(&["eval", "rules/bbfm.bbfm", "--set", "d_l=1"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        text(&missing.stderr).contains("no value for d_f, d_r, alpha, rho, e_d"),
+        "{}",
+        text(&missing.stderr)
+    );
+}
+
+#[test]
+fn eval_csv_gives_one_row_per_input_row_and_reports_every_bad_cell() {
+    let good = scratch(
+        "good.csv",
+        b"alpha,d_l,d_f,d_r,rho,e_d\n0,4,4,4,8,-0.1\n0.5,4,0.4,4,8,-0.1\n",
+    );
+    let out = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        good.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 3, "{stdout}");
+    assert_eq!(lines[0], "alpha,d_l,d_f,d_r,rho,e_d,u,omega");
+    assert!(lines[2].starts_with("0.5,4,0.4,4,8,-0.1,"), "{stdout}");
+    let bad = scratch(
+        "bad.csv",
+        b"d_l,d_f,d_r,alpha,rho,e_d\n4,x,4,0,8,0\n4,4,4,nan,8,0\n1,2\n",
+    );
+    let out = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        bad.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("bad.csv:2:3")
+            && stderr.contains("bad.csv:3:7")
+            && stderr.contains("bad.csv:4:1"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn ir_and_tables_are_json_with_a_version() {
+    for command in ["ir", "tables"] {
+        let out = bbfm(&[command, "rules/bbfm.bbfm"]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        let value: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        assert_eq!(value["version"], 1);
+    }
+}
+
+#[test]
+fn malformed_files_never_crash() {
+    let cases: Vec<(&str, Vec<u8>)> = vec![
+        ("empty.bbfm", Vec::new()),
+        ("binary.bbfm", (0..=255u8).cycle().take(4096).collect()),
+        (
+            "one-line.bbfm",
+            b"behaviour b { "
+                .iter()
+                .chain(&vec![b'x'; 10 * 1024 * 1024])
+                .copied()
+                .collect(),
+        ),
+        (
+            "deep.bbfm",
+            format!(
+                "behaviour b {{ rule r: if {}x is A then u is S }}",
+                "(".repeat(100_000)
+            )
+            .into_bytes(),
+        ),
+        ("braces.bbfm", "{".repeat(200_000).into_bytes()),
+        ("unterminated.bbfm", b"terms t { N = gaussian(0, ".to_vec()),
+    ];
+    for (name, bytes) in cases {
+        let path = scratch(name, &bytes);
+        let out = bbfm(&["check", path.to_str().expect("utf-8 path")]);
+        let code = out.status.code();
+        assert!(
+            code == Some(0) || code == Some(1),
+            "{name}: {code:?} {}",
+            text(&out.stderr)
+        );
+        let stderr = text(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{name}: {stderr}");
+        assert!(
+            stderr.len() < 20_000,
+            "{name}: {} bytes of diagnostics",
+            stderr.len()
+        );
+    }
+    let binary = scratch("binary2.bbfm", b"input x \xff\xfe in [0, 1]");
+    let out = bbfm(&["check", binary.to_str().expect("utf-8 path")]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("error[E0002]: the file is not UTF-8 text"));
+    assert!(text(&out.stderr).contains(":1:9"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn the_default_job_runs_the_bundled_controller_on_the_bundled_situations() {
+    let out = bbfm(&[]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("rules/bbfm.bbfm: ok: 3 behaviours"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("decisions on examples/situations.csv"),
+        "{stdout}"
+    );
+}

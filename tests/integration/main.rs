@@ -1,0 +1,9 @@
+//! The integration tests: one binary, one module per concern.
+
+mod architecture;
+mod cli;
+mod common;
+mod fixtures;
+mod properties;
+mod readme;
+mod rules;

@@ -1,0 +1,50 @@
+//! README's commands stay true.
+
+use super::common::root;
+use std::process::Command;
+
+fn readme() -> String {
+    std::fs::read_to_string(root().join("README.md")).expect("README.md")
+}
+
+#[test]
+fn readme_opens_with_the_two_commands() {
+    let text = readme();
+    let blocks: Vec<&str> = text
+        .split("```")
+        .skip(1)
+        .step_by(2)
+        .take(2)
+        .map(str::trim)
+        .collect();
+    assert_eq!(blocks, ["cargo run --release", "cargo test"]);
+    let ci = std::fs::read_to_string(root().join(".ci/run")).expect(".ci/run");
+    assert!(
+        ci.lines().any(|l| l.trim() == "cargo test"),
+        ".ci/run must run README's test command"
+    );
+}
+
+#[test]
+fn every_bbfm_command_in_readme_runs() {
+    // Commands written as `cargo run --release -- ARGS` in README's text.
+    let text = readme().replace('\n', " ");
+    let mut ran = 0;
+    for piece in text.split("`cargo run --release -- ").skip(1) {
+        let command = piece.split('`').next().expect("closing backtick");
+        let args: Vec<&str> = command.split_whitespace().collect();
+        let out = Command::new(env!("CARGO_BIN_EXE_bbfm"))
+            .args(&args)
+            .current_dir(root())
+            .output()
+            .expect("runs");
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "`{command}`: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        ran += 1;
+    }
+    assert!(ran >= 1);
+}

@@ -1,0 +1,80 @@
+//! The bundled rule files: they check clean, and the paper's controller's IR
+//! and decisions on a fixed grid are snapshots.
+
+use super::common::{build, files_with_extension, relative, source};
+use bbfm::engine::Engine;
+use std::fmt::Write as _;
+
+#[test]
+fn every_bundled_rule_file_checks_clean() {
+    let files = files_with_extension("rules", "bbfm");
+    assert!(!files.is_empty());
+    for path in files {
+        let file = source(&relative(&path));
+        let analysis = bbfm::frontend::analyse(&file);
+        assert!(
+            analysis.diagnostics.is_empty(),
+            "{}",
+            bbfm::render::render(&file, &analysis.diagnostics)
+        );
+    }
+}
+
+#[test]
+fn ir_of_the_paper_controller() {
+    let (controller, _) = build("rules/bbfm.bbfm");
+    insta::assert_json_snapshot!(controller);
+}
+
+/// The grid: each sonar group at 0.3, 0.8, 1.5 and 4 m (near, medium, far, nothing),
+/// alpha at -2.5, -0.7, 0, 0.7, 2.5 rad, and (rho, e_d) either close and closing in or
+/// far and moving away: 4^3 * 5 * 2 = 640 input vectors.
+fn grid() -> Vec<[f64; 6]> {
+    let distances = [0.3, 0.8, 1.5, 4.0];
+    let alphas = [-2.5, -0.7, 0.0, 0.7, 2.5];
+    let goals = [(0.3, -0.02), (8.0, 0.05)];
+    let mut grid = Vec::new();
+    for &d_l in &distances {
+        for &d_f in &distances {
+            for &d_r in &distances {
+                for &alpha in &alphas {
+                    for &(rho, e_d) in &goals {
+                        grid.push([d_l, d_f, d_r, alpha, rho, e_d]);
+                    }
+                }
+            }
+        }
+    }
+    grid
+}
+
+#[test]
+fn decisions_of_the_paper_controller_on_a_fixed_grid() {
+    let (controller, tables) = build("rules/bbfm.bbfm");
+    let names: Vec<&str> = controller.inputs.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["d_l", "d_f", "d_r", "alpha", "rho", "e_d"],
+        "the grid assumes this input order"
+    );
+    let mut engine = Engine::new(tables);
+    let mut text = String::from("d_l   d_f   d_r   alpha  rho   e_d    ->  u      omega\n");
+    let grid = grid();
+    assert!(grid.len() >= 500);
+    for point in &grid {
+        let decision = engine.decide(point).expect("valid inputs");
+        let plain = bbfm::reference::decide(&controller, point).expect("valid inputs");
+        assert_eq!(
+            decision,
+            plain.as_slice(),
+            "engine and plain evaluator differ at {point:?}"
+        );
+        let [d_l, d_f, d_r, alpha, rho, e_d] = point;
+        let _ = writeln!(
+            text,
+            "{d_l:<5} {d_f:<5} {d_r:<5} {alpha:<6} {rho:<5} {e_d:<6} ->  {:<6.2} {:.2}",
+            decision[0], decision[1]
+        );
+    }
+    insta::assert_snapshot!(text);
+}
