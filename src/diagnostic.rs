@@ -65,11 +65,14 @@ pub enum Problem {
         term: String,
         variable: String,
         known: Vec<String>,
+        /// The label of the rule it appears in, if any.
+        rule: Option<String>,
     },
     TermOfOtherVariable {
         term: String,
         variable: String,
         owner: String,
+        rule: Option<String>,
     },
     UnknownVariable {
         name: String,
@@ -252,8 +255,9 @@ impl Problem {
                 term,
                 variable,
                 known,
+                rule,
             } => (
-                format!("unknown term `{term}` for `{variable}`"),
+                format!("unknown term `{term}` for `{variable}`{}", in_rule(rule)),
                 format!("`{variable}` has no term `{term}`"),
                 Some(
                     match crate::suggest::closest(term, known.iter().map(String::as_str)) {
@@ -266,8 +270,9 @@ impl Problem {
                 term,
                 variable,
                 owner,
+                rule,
             } => (
-                format!("term `{term}` belongs to `{owner}`, not to `{variable}`"),
+                format!("term `{term}` belongs to `{owner}`, not to `{variable}`{}", in_rule(rule)),
                 format!("not a term of `{variable}`"),
                 Some(format!(
                     "use a term of `{variable}` here, or move this cell to the `{owner}` column"
@@ -513,6 +518,10 @@ impl Problem {
             help,
         }
     }
+}
+
+fn in_rule(rule: &Option<String>) -> String {
+    rule.as_ref().map(|r| format!(" in rule {r}")).unwrap_or_default()
 }
 
 fn one_of(items: &[String]) -> String {

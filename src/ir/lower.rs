@@ -30,6 +30,9 @@ struct Lowering {
     diagnostics: Vec<Diagnostic>,
     /// Names of items that did not parse: references to them are not reported.
     broken: HashSet<(String, String)>,
+    /// The label of the rule being lowered, for messages about its cells.
+    current_rule: Option<String>,
+    current_behaviour: String,
     /// Per input, then per output: names of terms that failed to lower, or
     /// `None` when the whole term list failed (an unknown term set).
     poisoned_inputs: Vec<Option<HashSet<String>>>,
@@ -306,6 +309,7 @@ impl Lowering {
         let mut rule_spans: Vec<(String, crate::source::Span)> = Vec::new();
         let mut partial = false;
         let mut allow = Vec::new();
+        self.current_behaviour = b.name.text.clone();
         for statement in &b.statements {
             match statement {
                 ast::BehaviourStatement::Partial { span } => {
@@ -333,6 +337,7 @@ impl Lowering {
                 }
                 ast::BehaviourStatement::Rule(rule) => {
                     let label = self.label(&rule.label, rule_spans.len());
+                    self.current_rule = Some(format!("{label} of `{}`", self.current_behaviour));
                     if let Some(lowered) = self.rule_statement(rule, label.clone(), inputs, outputs)
                     {
                         rules.push(lowered);
@@ -344,6 +349,7 @@ impl Lowering {
                 }
             }
         }
+        self.current_rule = None;
         self.duplicate_labels(&rule_spans);
         Behaviour {
             name: b.name.text.clone(),
@@ -455,6 +461,7 @@ impl Lowering {
         let output_columns = self.columns(&table.outputs, ast::Role::Output, inputs, outputs);
         for row in &table.rows {
             let label = self.label(&row.label, labels.len());
+            self.current_rule = Some(format!("{label} of `{}`", self.current_behaviour));
             labels.push((
                 label.clone(),
                 row.label.as_ref().map(|l| l.span).unwrap_or(row.span),
@@ -560,9 +567,15 @@ impl Lowering {
             Some(names) if names.contains(&term.text) => return None,
             Some(_) => {}
         }
-        let owner = inputs
+        // Only a variable of the same role is a plausible owner: a term of
+        // another input in a condition suggests a misplaced column, while an
+        // input's term in a conclusion is just an unknown term.
+        let same_role = match role {
+            ast::Role::Input => inputs,
+            ast::Role::Output => outputs,
+        };
+        let owner = same_role
             .iter()
-            .chain(outputs)
             .find(|v| v.name != variable.name && v.term_index(&term.text).is_some());
         let near_miss =
             crate::suggest::closest(&term.text, variable.terms.iter().map(|t| t.name.as_str()));
@@ -571,11 +584,13 @@ impl Lowering {
                 term: term.text.clone(),
                 variable: variable.name.clone(),
                 owner: owner.name.clone(),
+                rule: self.current_rule.clone(),
             },
             _ => Problem::UnknownTerm {
                 term: term.text.clone(),
                 variable: variable.name.clone(),
                 known: variable.terms.iter().map(|t| t.name.clone()).collect(),
+                rule: self.current_rule.clone(),
             },
         };
         self.error(problem.at(term.span));

@@ -4,6 +4,7 @@ mod architecture;
 mod cli;
 mod common;
 mod fixtures;
+mod lint;
 mod properties;
 mod readme;
 mod rules;

@@ -5,11 +5,17 @@ use super::common::{build, files_with_extension, relative, source};
 use bbfm::engine::Engine;
 use std::fmt::Write as _;
 
+/// `rules/paper/*-as-printed.bbfm` reproduce the paper's misprints on purpose
+/// (they are lint fixtures); everything else in `rules/` must be clean.
+fn is_as_printed(path: &std::path::Path) -> bool {
+    relative(path).starts_with("rules/paper/") && relative(path).ends_with("-as-printed.bbfm")
+}
+
 #[test]
 fn every_bundled_rule_file_checks_clean() {
     let files = files_with_extension("rules", "bbfm");
-    assert!(!files.is_empty());
-    for path in files {
+    assert!(files.len() >= 2);
+    for path in files.into_iter().filter(|p| !is_as_printed(p)) {
         let file = source(&relative(&path));
         let analysis = bbfm::frontend::analyse(&file);
         assert!(
