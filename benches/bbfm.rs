@@ -9,7 +9,10 @@ use std::hint::black_box;
 
 fn source() -> SourceFile {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/rules/bbfm.bbfm");
-    SourceFile::new("rules/bbfm.bbfm", std::fs::read_to_string(path).expect("rules/bbfm.bbfm"))
+    SourceFile::new(
+        "rules/bbfm.bbfm",
+        std::fs::read_to_string(path).expect("rules/bbfm.bbfm"),
+    )
 }
 
 fn decide(c: &mut Criterion) {
@@ -18,7 +21,12 @@ fn decide(c: &mut Criterion) {
     // A wall ahead with the target to the left: obstacle avoidance and goal reaching both act.
     let inputs = [4.0, 0.6, 1.2, 0.5, 6.0, -0.05];
     c.bench_function("decide rules/bbfm.bbfm (dense, trace off)", |b| {
-        b.iter(|| engine.decide(black_box(&inputs)).map(|d| d[0]).unwrap_or(f64::NAN))
+        b.iter(|| {
+            engine
+                .decide(black_box(&inputs))
+                .map(|d| d[0])
+                .unwrap_or(f64::NAN)
+        })
     });
 }
 

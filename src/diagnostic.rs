@@ -272,7 +272,10 @@ impl Problem {
                 owner,
                 rule,
             } => (
-                format!("term `{term}` belongs to `{owner}`, not to `{variable}`{}", in_rule(rule)),
+                format!(
+                    "term `{term}` belongs to `{owner}`, not to `{variable}`{}",
+                    in_rule(rule)
+                ),
                 format!("not a term of `{variable}`"),
                 Some(format!(
                     "use a term of `{variable}` here, or move this cell to the `{owner}` column"
@@ -521,7 +524,9 @@ impl Problem {
 }
 
 fn in_rule(rule: &Option<String>) -> String {
-    rule.as_ref().map(|r| format!(" in rule {r}")).unwrap_or_default()
+    rule.as_ref()
+        .map(|r| format!(" in rule {r}"))
+        .unwrap_or_default()
 }
 
 fn one_of(items: &[String]) -> String {

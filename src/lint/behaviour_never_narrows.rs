@@ -1,4 +1,5 @@
 use super::context::num;
+use super::coverage::strongest_possible;
 use super::{Context, Finding, Level, Lint};
 use crate::ir::Fusion;
 
@@ -26,18 +27,8 @@ fn check(context: &Context) -> Vec<Finding> {
         }
         let mut strongest = 0.0f64;
         let mut highest = 0.0f64;
-        for rule in &behaviour.rules {
-            let Some(cells) = context.cells(rule) else {
-                // Expressions: assume they can fire fully; dead-rule checks them.
-                strongest = strongest.max(rule.weight);
-                highest = highest.max(rule.weight);
-                continue;
-            };
-            let h = cells
-                .iter()
-                .enumerate()
-                .filter_map(|(input, cell)| cell.map(|t| context.fine_inputs[input].peak(t).0))
-                .fold(rule.weight, f64::min);
+        for (r, rule) in behaviour.rules.iter().enumerate() {
+            let h = strongest_possible(context, b, r);
             strongest = strongest.max(h);
             for k in &rule.consequents {
                 let samples = &context.tables.outputs[k.output].samples[k.term];

@@ -10,7 +10,11 @@ pub const LINT: Lint = Lint {
 Why is this bad? Its output set is that one term clipped at varying heights: the value it asks for never changes, only how firmly, so its rule table is doing no work for that output. Often a column was filled in by copy and paste.
 
 Example:
-    table (rho) => (u) { N => M  M => M  F => M }   # u is always M",
+    table (rho) => (u) {
+      N => M
+      M => M
+      F => M
+    }   # u is always M",
     check,
 };
 

@@ -23,7 +23,7 @@ pub const COARSE_INTERVALS: usize = 8;
 pub struct Settings {
     /// A rule "fires" when its strength exceeds this.
     pub epsilon: f64,
-    /// Graded conflict: conditions overlap at least this much...
+    /// Graded conflict: conditions overlap more than this...
     pub overlap: f64,
     /// ... while the consequents overlap at most this much.
     pub consequent_overlap: f64,
@@ -303,7 +303,7 @@ impl<'a> Context<'a> {
         let matches = |names: &[crate::ir::LintName]| {
             names
                 .iter()
-                .any(|n| n.name == lint.name || n.name == lint.code)
+                .any(|n| n.name == lint.name || n.name.eq_ignore_ascii_case(lint.code))
         };
         matches(&b.allow) || rule.is_some_and(|r| matches(&b.rules[r].allow))
     }

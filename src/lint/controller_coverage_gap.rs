@@ -7,7 +7,7 @@ pub const LINT: Lint = Lint {
     name: "controller-coverage-gap",
     default: Level::Warn,
     summary: "part of the input space where no behaviour is active",
-    doc: "What it does: samples every input any behaviour reads, at each term's peak, between neighbouring terms (where they cross) and at both ends of the universe, and at each point of the product checks that at least one behaviour is active (its strongest rule fires at or above its threshold, and above epsilon 0.01). Uncovered points are grouped by dominant terms as in `coverage-gap`.
+    doc: "What it does: samples every input any behaviour reads at each term's peak (the first point where it is maximal), at the midpoints between neighbouring peaks (near where neighbouring terms cross) and at both ends of the universe, and at each point of the product checks that at least one behaviour is active (its strongest rule fires at or above its threshold, and above epsilon 0.01). Uncovered points are grouped by dominant terms as in `coverage-gap`.
 
 Why is this bad? Where no behaviour is active, every output set is ignored and the command is the tie-break over the whole domain (e.g. full speed, straight on): the controller has no idea what to do there. Behaviours declared `partial` are allowed gaps of their own, but the controller as a whole must cover the space.
 

@@ -43,6 +43,35 @@ pub fn walk(
     }
 }
 
+/// The highest strength rule `r` of behaviour `b` can reach. For a
+/// conjunction of cells it is exact up to sampling: the weight times the
+/// minimum over its cells of each term's maximum on the fine grid. For an
+/// expression it is the maximum over the coarse product grid of its inputs.
+pub fn strongest_possible(context: &Context, b: usize, r: usize) -> f64 {
+    let rule = &context.controller.behaviours[b].rules[r];
+    if let Some(cells) = context.cells(rule) {
+        return cells
+            .iter()
+            .enumerate()
+            .filter_map(|(input, cell)| cell.map(|t| context.fine_inputs[input].peak(t).0))
+            .fold(rule.weight, f64::min);
+    }
+    let mut used = vec![false; context.controller.inputs.len()];
+    super::context::mark_inputs(&rule.antecedent, &mut used);
+    let inputs: Vec<usize> = (0..used.len()).filter(|&i| used[i]).collect();
+    let condition = &context.tables.behaviours[b].rules[r].condition;
+    let mut best = 0.0f64;
+    walk(
+        context,
+        &inputs,
+        &context.coarse_inputs,
+        |_, memberships| {
+            best = best.max(rule.weight * condition.truth(memberships));
+        },
+    );
+    best
+}
+
 /// A rule that covers a point when its strength there is at least `at_least`
 /// and above `above`.
 #[derive(Clone, Copy)]

@@ -11,7 +11,10 @@ pub const LINT: Lint = Lint {
 Why is this bad? Where no rule fires, the behaviour's output set is zero: it has no opinion, so the fusion ignores it there. For a behaviour that must always decide (goal reaching) that is a hole in the controller; for one that is meant to be silent in places (obstacle avoidance when nothing is near), declare it `partial` and let `controller-coverage-gap` check that another behaviour decides there.
 
 Example:
-    table (d_l, d_f) => (u) { N N => S  N F => M }   # nothing for d_l = F",
+    table (d_l, d_f) => (u) {
+      N N => S
+      N F => M
+    }   # nothing for d_l = F",
     check,
 };
 

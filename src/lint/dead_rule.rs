@@ -1,5 +1,5 @@
 use super::context::num;
-use super::coverage::walk;
+use super::coverage::strongest_possible;
 use super::{Context, Finding, Level, Lint};
 
 pub const LINT: Lint = Lint {
@@ -20,33 +20,7 @@ fn check(context: &Context) -> Vec<Finding> {
     let mut findings = Vec::new();
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
         for (r, rule) in behaviour.rules.iter().enumerate() {
-            let best = match context.cells(rule) {
-                Some(cells) => {
-                    let mut best = rule.weight;
-                    for (input, cell) in cells.iter().enumerate() {
-                        if let Some(term) = cell {
-                            best = best.min(context.fine_inputs[input].peak(*term).0);
-                        }
-                    }
-                    best
-                }
-                None => {
-                    let mut used = vec![false; context.controller.inputs.len()];
-                    super::context::mark_inputs(&rule.antecedent, &mut used);
-                    let inputs: Vec<usize> = (0..used.len()).filter(|&i| used[i]).collect();
-                    let condition = &context.tables.behaviours[b].rules[r].condition;
-                    let mut best = 0.0f64;
-                    walk(
-                        context,
-                        &inputs,
-                        &context.coarse_inputs,
-                        |_, memberships| {
-                            best = best.max(rule.weight * condition.truth(memberships));
-                        },
-                    );
-                    best
-                }
-            };
+            let best = strongest_possible(context, b, r);
             if best <= context.settings.epsilon {
                 findings.push(
                     Finding::new(

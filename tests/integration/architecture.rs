@@ -75,7 +75,14 @@ fn stages_only_look_backwards() {
     );
     assert_no_reference("ir", &["check", "compile", "engine", "cli", "frontend"]);
     assert_no_reference("check", &["compile", "engine", "cli", "frontend", "syntax"]);
-    assert_no_reference("compile", &["engine", "cli", "frontend", "syntax", "check"]);
+    assert_no_reference(
+        "compile",
+        &["engine", "cli", "frontend", "syntax", "check", "lint"],
+    );
+    assert_no_reference(
+        "lint",
+        &["syntax", "engine", "cli", "frontend", "reference"],
+    );
 }
 
 #[test]

@@ -20,7 +20,8 @@ fn lint_file(relative_path: &str, options: &Options) -> (Vec<Diagnostic>, String
 
 #[test]
 fn the_paper_tables_as_printed_show_every_known_defect_by_rule_number() {
-    let (diagnostics, text) = lint_file("rules/paper/table1-3-as-printed.bbfm", &Options::default());
+    let (diagnostics, text) =
+        lint_file("rules/paper/table1-3-as-printed.bbfm", &Options::default());
     for expected in [
         "error[E0102]: unknown term `N` for `u` in rule 4 of `obstacle_avoidance`",
         "error[E0102]: unknown term `Lpo` for `omega` in rule 7 of `obstacle_avoidance`",
@@ -32,7 +33,13 @@ fn the_paper_tables_as_printed_show_every_known_defect_by_rule_number() {
     ] {
         assert!(text.contains(expected), "missing `{expected}` in:\n{text}");
     }
-    assert_eq!(diagnostics.iter().filter(|d| d.help.as_deref() == Some("did you mean `LPo`?")).count(), 2);
+    assert_eq!(
+        diagnostics
+            .iter()
+            .filter(|d| d.help.as_deref() == Some("did you mean `LPo`?"))
+            .count(),
+        2
+    );
     insta::assert_snapshot!(text);
 }
 
@@ -40,7 +47,10 @@ fn the_paper_tables_as_printed_show_every_known_defect_by_rule_number() {
 fn the_bundled_controller_lints_with_only_its_explained_warnings() {
     let (diagnostics, text) = lint_file("rules/bbfm.bbfm", &Options::default());
     // rules/bbfm.bbfm explains why e_d keeps NT and ZT although no rule of Table 3 uses them.
-    let found: Vec<(&str, &str)> = diagnostics.iter().map(|d| (d.code, d.message.as_str())).collect();
+    let found: Vec<(&str, &str)> = diagnostics
+        .iter()
+        .map(|d| (d.code, d.message.as_str()))
+        .collect();
     assert_eq!(
         found,
         [
@@ -55,7 +65,11 @@ fn the_bundled_controller_lints_with_only_its_explained_warnings() {
 fn only(code: &str) -> Options {
     let mut options = Options::default();
     for lint in LINTS.iter().chain(std::iter::once(&UNKNOWN_LINT)) {
-        let level = if lint.code == code { Level::Warn } else { Level::Allow };
+        let level = if lint.code == code {
+            Level::Warn
+        } else {
+            Level::Allow
+        };
         options.overrides.push((lint.code, level));
     }
     options
@@ -66,24 +80,37 @@ fn every_lint_has_a_fixture_whose_findings_are_counted_and_snapshotted() {
     let fixtures = super::common::files_with_extension("tests/data/lint", "bbfm");
     for lint in LINTS.iter().chain(std::iter::once(&UNKNOWN_LINT)) {
         let name = format!("{}_{}.bbfm", lint.code, lint.name);
-        assert!(fixtures.iter().any(|f| f.ends_with(&name)), "no fixture tests/data/lint/{name}");
+        assert!(
+            fixtures.iter().any(|f| f.ends_with(&name)),
+            "no fixture tests/data/lint/{name}"
+        );
     }
-    insta::glob!(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/lint"), "*.bbfm", |path| {
-        let file_name = path.file_name().and_then(|n| n.to_str()).expect("a file name");
-        let code = file_name.split('_').next().expect("CODE_name.bbfm");
-        let relative_path = relative(path);
-        let file = source(&relative_path);
-        let expected: usize = file
-            .text
-            .lines()
-            .find_map(|l| l.strip_prefix("# fires:"))
-            .and_then(|n| n.trim().parse().ok())
-            .unwrap_or_else(|| panic!("{relative_path} has no `# fires: N` header"));
-        let (diagnostics, text) = lint_file(&relative_path, &only(code));
-        assert!(diagnostics.iter().all(|d| d.code == code), "{relative_path}: other findings:\n{text}");
-        assert_eq!(diagnostics.len(), expected, "{relative_path}:\n{text}");
-        insta::assert_snapshot!(text);
-    });
+    insta::glob!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/lint"),
+        "*.bbfm",
+        |path| {
+            let file_name = path
+                .file_name()
+                .and_then(|n| n.to_str())
+                .expect("a file name");
+            let code = file_name.split('_').next().expect("CODE_name.bbfm");
+            let relative_path = relative(path);
+            let file = source(&relative_path);
+            let expected: usize = file
+                .text
+                .lines()
+                .find_map(|l| l.strip_prefix("# fires:"))
+                .and_then(|n| n.trim().parse().ok())
+                .unwrap_or_else(|| panic!("{relative_path} has no `# fires: N` header"));
+            let (diagnostics, text) = lint_file(&relative_path, &only(code));
+            assert!(
+                diagnostics.iter().all(|d| d.code == code),
+                "{relative_path}: other findings:\n{text}"
+            );
+            assert_eq!(diagnostics.len(), expected, "{relative_path}:\n{text}");
+            insta::assert_snapshot!(text);
+        }
+    );
 }
 
 fn bbfm(args: &[&str]) -> std::process::Output {
@@ -97,12 +124,29 @@ fn bbfm(args: &[&str]) -> std::process::Output {
 #[test]
 fn lint_exit_codes_follow_errors_and_deny_warnings() {
     let clean = bbfm(&["lint", "rules/bbfm.bbfm"]);
-    assert_eq!(clean.status.code(), Some(0), "{}", String::from_utf8_lossy(&clean.stderr));
+    assert_eq!(
+        clean.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&clean.stderr)
+    );
     let denied = bbfm(&["lint", "rules/bbfm.bbfm", "--deny", "warnings"]);
     assert_eq!(denied.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&denied.stderr).contains("error[L008]"));
-    let allowed = bbfm(&["lint", "rules/bbfm.bbfm", "--deny", "warnings", "--allow", "unused-term"]);
-    assert_eq!(allowed.status.code(), Some(0), "{}", String::from_utf8_lossy(&allowed.stderr));
+    let allowed = bbfm(&[
+        "lint",
+        "rules/bbfm.bbfm",
+        "--deny",
+        "warnings",
+        "--allow",
+        "unused-term",
+    ]);
+    assert_eq!(
+        allowed.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&allowed.stderr)
+    );
     assert!(String::from_utf8_lossy(&allowed.stdout).contains("rules/bbfm.bbfm: no findings"));
     let printed = bbfm(&["lint", "rules/paper/table1-3-as-printed.bbfm"]);
     assert_eq!(printed.status.code(), Some(1));
@@ -117,16 +161,30 @@ fn lint_exit_codes_follow_errors_and_deny_warnings() {
 
 #[test]
 fn lint_json_gives_codes_names_and_positions() {
-    let out = bbfm(&["lint", "rules/paper/table1-3-as-printed.bbfm", "--format", "json"]);
+    let out = bbfm(&[
+        "lint",
+        "rules/paper/table1-3-as-printed.bbfm",
+        "--format",
+        "json",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     let value: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     let diagnostics = value[0]["diagnostics"].as_array().expect("an array");
-    let shadowed = diagnostics.iter().find(|d| d["code"] == "L004").expect("the shadowed rule");
+    let shadowed = diagnostics
+        .iter()
+        .find(|d| d["code"] == "L004")
+        .expect("the shadowed rule");
     assert_eq!(shadowed["name"], "shadowed-rule");
     assert_eq!(shadowed["severity"], "warning");
     let line = shadowed["line"].as_u64().expect("a line");
     let text = source("rules/paper/table1-3-as-printed.bbfm").text;
-    assert!(text.lines().nth(line as usize - 1).expect("the line").trim().starts_with("19: N N N LP"));
+    assert!(
+        text.lines()
+            .nth(line as usize - 1)
+            .expect("the line")
+            .trim()
+            .starts_with("19: N N N LP")
+    );
 }
 
 #[test]
@@ -136,7 +194,11 @@ fn explain_prints_the_documentation_of_every_lint() {
             let out = bbfm(&["explain", key]);
             assert_eq!(out.status.code(), Some(0));
             let text = String::from_utf8_lossy(&out.stdout);
-            assert!(text.starts_with(&format!("{} {}", lint.code, lint.name)) && text.contains("Why is this bad?"), "{text}");
+            assert!(
+                text.starts_with(&format!("{} {}", lint.code, lint.name))
+                    && text.contains("Why is this bad?"),
+                "{text}"
+            );
         }
     }
     let out = bbfm(&["explain", "L999"]);
@@ -159,14 +221,26 @@ fusion lexicographic { priority b  tiebreak u largest }
     let run = |text: &str| {
         let file = bbfm::source::SourceFile::new("t", text);
         let analysis = bbfm::frontend::analyse(&file);
-        assert!(analysis.diagnostics.is_empty(), "{:?}", analysis.diagnostics);
+        assert!(
+            analysis.diagnostics.is_empty(),
+            "{:?}",
+            analysis.diagnostics
+        );
         let tables = bbfm::frontend::compile_for_lint(&analysis).expect("compiles");
         bbfm::lint::lint(&analysis.controller, &tables, &only("L002")).len()
     };
     assert_eq!(run(&base.replace("ATTR", "")), 1);
-    assert_eq!(run(&base.replace("ATTR", "@allow(conflicting-rules)\n    ")), 0);
+    assert_eq!(
+        run(&base.replace("ATTR", "@allow(conflicting-rules)\n    ")),
+        0
+    );
     assert_eq!(run(&base.replace("ATTR", "@allow(L002)\n    ")), 0);
-    assert_eq!(run(&base.replace("ATTR", "").replace("behaviour b {", "behaviour b {\n  allow(conflicting-rules)")), 0);
+    assert_eq!(
+        run(&base
+            .replace("ATTR", "")
+            .replace("behaviour b {", "behaviour b {\n  allow(conflicting-rules)")),
+        0
+    );
     // `partial` silences the coverage gap of B (no rule reads it) but not the conflict.
     let gap = base.replace("ATTR2: A => L", "2: A => S");
     let gaps = |text: &str| {
@@ -176,5 +250,8 @@ fusion lexicographic { priority b  tiebreak u largest }
         bbfm::lint::lint(&analysis.controller, &tables, &only("L005")).len()
     };
     assert_eq!(gaps(&gap), 1);
-    assert_eq!(gaps(&gap.replace("behaviour b {", "behaviour b {\n  partial")), 0);
+    assert_eq!(
+        gaps(&gap.replace("behaviour b {", "behaviour b {\n  partial")),
+        0
+    );
 }
