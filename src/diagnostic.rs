@@ -171,6 +171,19 @@ pub enum Problem {
         expected: usize,
         found: usize,
     },
+    // Scenario and map files.
+    ScenarioSyntax {
+        message: String,
+    },
+    ScenarioInvalid {
+        message: String,
+        label: String,
+        help: String,
+    },
+    MapInvalid {
+        message: String,
+        help: String,
+    },
 }
 
 /// The tie-break names the language accepts.
@@ -219,6 +232,9 @@ impl Problem {
             UnknownColumn { .. } => ("E0302", "unknown-input-column"),
             MissingColumns { .. } => ("E0303", "missing-input-columns"),
             RowWidth { .. } => ("E0304", "row-width"),
+            ScenarioSyntax { .. } => ("E0401", "scenario-syntax"),
+            ScenarioInvalid { .. } => ("E0402", "scenario-invalid"),
+            MapInvalid { .. } => ("E0403", "map-invalid"),
         }
     }
 
@@ -498,6 +514,22 @@ impl Problem {
                 "in this header".into(),
                 Some("add one column per input; the header names the inputs".into()),
             ),
+            ScenarioSyntax { message } => (
+                message
+                    .lines()
+                    .next()
+                    .unwrap_or("malformed scenario")
+                    .trim()
+                    .to_string(),
+                "here".into(),
+                Some("see scenarios/README.md for the keys a scenario takes".into()),
+            ),
+            ScenarioInvalid {
+                message,
+                label,
+                help,
+            } => (message.clone(), label.clone(), Some(help.clone())),
+            MapInvalid { message, help } => (message.clone(), "here".into(), Some(help.clone())),
             RowWidth { expected, found } => (
                 format!("this row has {found} fields, the header has {expected}"),
                 "here".into(),

@@ -1,16 +1,20 @@
-//! `bbfm` with no command: the bundled controller on the bundled situations.
+//! `bbfm` with no command: the bundled controller on every bundled scenario.
 //!
-//! Checks `rules/bbfm.bbfm`, compiles it, and prints its decision for every row
-//! of `examples/situations.csv`, so a fresh clone shows what bbfm does in one
-//! command. Both are files: nothing of the controller is in this code.
+//! Checks and compiles `rules/bbfm.bbfm`, runs every `scenarios/*.toml` with
+//! its runs (the paper's 15), writes `report/` and prints the summary table.
+//! The controller and the worlds are files: nothing of them is in this code.
 
-use super::files::{format_value, load, read_source, report};
-use super::{INPUT_ERRORS, OK};
+use super::files::load;
+use super::sim::{load_scenario, run_all, table, write_out};
+use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
-use std::path::Path;
+use crate::sim::run::Binding;
+use crate::sim::summary::summarise;
+use std::path::{Path, PathBuf};
 
 pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
-pub const DEFAULT_SITUATIONS: &str = "examples/situations.csv";
+pub const DEFAULT_SCENARIOS: &str = "scenarios";
+pub const DEFAULT_REPORT: &str = "report";
 
 pub fn run() -> u8 {
     let (source, controller, tables) = match load(Path::new(DEFAULT_RULES)) {
@@ -19,54 +23,57 @@ pub fn run() -> u8 {
     };
     let rules: usize = controller.behaviours.iter().map(|b| b.rules.len()).sum();
     println!(
-        "{}: ok: {} behaviours, {} rules; compiled tables {} bytes",
+        "{}: ok: {} behaviours, {} rules",
         source.name,
         controller.behaviours.len(),
-        rules,
-        tables.table_bytes()
+        rules
     );
-    let mut engine = Engine::new(tables);
-    let situations = match read_source(Path::new(DEFAULT_SITUATIONS)) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
-    let names: Vec<String> = controller.inputs.iter().map(|v| v.name.clone()).collect();
-    let table = match super::table_input::parse(&situations, &names) {
-        Ok(t) => t,
-        Err(diagnostics) => {
-            report(&situations, &diagnostics);
+    let engine = Engine::new(tables);
+    let binding = match Binding::new(&engine) {
+        Ok(b) => b,
+        Err(message) => {
+            eprintln!("error: {}: {message}", source.name);
             return INPUT_ERRORS;
         }
     };
-    let mut header: Vec<String> = names.clone();
-    header.extend(controller.outputs.iter().map(|o| format!("{}*", o.name)));
-    let mut lines = vec![header];
-    for row in &table.rows {
-        let Ok(decision) = engine.decide(row) else {
-            return INPUT_ERRORS;
-        };
-        lines.push(
-            row.iter()
-                .chain(decision)
-                .map(|v| format_value(*v))
-                .collect(),
-        );
+    let mut paths: Vec<PathBuf> = match std::fs::read_dir(DEFAULT_SCENARIOS) {
+        Ok(entries) => entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect(),
+        Err(error) => {
+            eprintln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
+            return USAGE;
+        }
+    };
+    paths.sort();
+    let mut scenarios = Vec::new();
+    for path in &paths {
+        match load_scenario(path) {
+            Ok(s) => scenarios.push(s),
+            Err(code) => return code,
+        }
     }
-    let widths: Vec<usize> = (0..lines[0].len())
-        .map(|c| lines.iter().map(|l| l[c].len()).max().unwrap_or(0))
+    let results = run_all(&scenarios, &engine, &binding, None, None);
+    let summaries: Vec<_> = scenarios
+        .iter()
+        .zip(&results)
+        .map(|(s, runs)| {
+            summarise(
+                &s.name,
+                &runs.iter().map(|(_, r)| r.clone()).collect::<Vec<_>>(),
+            )
+        })
         .collect();
-    println!(
-        "decisions on {} ({} situations):",
-        situations.name,
-        table.rows.len()
-    );
-    for line in &lines {
-        let cells: Vec<String> = line
-            .iter()
-            .zip(&widths)
-            .map(|(c, w)| format!("{c:>w$}"))
-            .collect();
-        println!("  {}", cells.join("  "));
+    if let Err(error) = write_out(Path::new(DEFAULT_REPORT), &scenarios, &results, &summaries) {
+        eprintln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
+        return USAGE;
     }
+    let total: usize = results.iter().map(Vec::len).sum();
+    println!(
+        "{total} runs of {} scenarios; report written to {DEFAULT_REPORT}/ (summary.md, per-step traces)\n",
+        scenarios.len()
+    );
+    print!("{}", table(&summaries));
     OK
 }

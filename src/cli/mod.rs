@@ -8,6 +8,7 @@ mod dump;
 mod eval;
 mod files;
 mod lint;
+mod sim;
 mod table_input;
 
 use clap::{Parser, Subcommand};
@@ -46,6 +47,8 @@ enum Command {
     Lint(lint::LintArgs),
     /// Explain a lint code (L001...) or name.
     Explain { code: String },
+    /// Simulate the robot in scenario worlds with a controller.
+    Sim(sim::SimArgs),
     /// Print the IR of a rule file as JSON.
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
@@ -67,6 +70,7 @@ pub fn main() -> ExitCode {
         Some(Command::Eval(args)) => eval::run(&args),
         Some(Command::Lint(args)) => lint::run(&args),
         Some(Command::Explain { code }) => lint::explain(&code),
+        Some(Command::Sim(args)) => sim::run_cli(&args),
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
     };

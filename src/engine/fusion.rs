@@ -10,19 +10,22 @@
 use super::trace::{Stage, StageOutcome};
 use crate::compile::{Output, TieBreak};
 
-/// The selected value. `objectives` yields, in priority order, each behaviour's
-/// index and its membership over the grid (`None` when it does not take part).
-/// `remaining` is scratch space with capacity for the whole grid.
+/// The selected value, and a bit per stage (bit k: the k-th behaviour in
+/// priority order) that is set when that behaviour narrowed the set.
+/// `objectives` yields, in priority order, each behaviour's index and its
+/// membership over the grid (`None` when it does not take part). `remaining`
+/// is scratch space with capacity for the whole grid.
 pub fn select<'a>(
     output: &Output,
     objectives: impl Iterator<Item = (usize, Option<&'a [f64]>)>,
     tolerance: f64,
     remaining: &mut Vec<u32>,
     mut stages: Option<&mut Vec<Stage>>,
-) -> f64 {
+) -> (f64, u64) {
     remaining.clear();
     remaining.extend(0..output.grid.len() as u32);
-    for (behaviour, mu) in objectives {
+    let mut narrowed = 0u64;
+    for (position, (behaviour, mu)) in objectives.enumerate() {
         let outcome = match mu {
             _ if remaining.len() == 1 => StageOutcome::AlreadyUnique,
             None => StageOutcome::NotTakingPart,
@@ -38,6 +41,7 @@ pub fn select<'a>(
                     let cutoff = best - tolerance;
                     remaining.retain(|&i| mu[i as usize] >= cutoff);
                     if remaining.len() < before {
+                        narrowed |= 1u64.checked_shl(position as u32).unwrap_or(0);
                         StageOutcome::Narrowed { max: best }
                     } else {
                         StageOutcome::KeptAll { max: best }
@@ -49,7 +53,7 @@ pub fn select<'a>(
             stages.push(Stage::new(behaviour, outcome, &output.grid, remaining));
         }
     }
-    output.grid[tiebreak(output, remaining) as usize]
+    (output.grid[tiebreak(output, remaining) as usize], narrowed)
 }
 
 /// The grid index the tie-break picks from a non-empty, ascending set.

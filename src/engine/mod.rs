@@ -52,6 +52,9 @@ pub struct Engine {
     mu: Vec<Vec<f64>>,
     remaining: Vec<u32>,
     decision: Vec<f64>,
+    /// Per output, bit k set when the k-th behaviour in priority order
+    /// narrowed its set in the last decision.
+    narrowed: Vec<u64>,
 }
 
 impl Engine {
@@ -86,6 +89,7 @@ impl Engine {
             mu,
             remaining: Vec::with_capacity(widest),
             decision: vec![0.0; outputs],
+            narrowed: vec![0; outputs],
             tables,
         }
     }
@@ -98,9 +102,16 @@ impl Engine {
     pub fn decide(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
         self.infer(inputs)?;
         for output in 0..self.tables.outputs.len() {
-            self.decision[output] = self.fuse(output, None);
+            (self.decision[output], self.narrowed[output]) = self.fuse(output, None);
         }
         Ok(&self.decision)
+    }
+
+    /// For the last decision: whether the behaviour at `position` in the
+    /// priority order narrowed the set of any output.
+    pub fn narrowed_any(&self, position: usize) -> bool {
+        let bit = 1u64.checked_shl(position as u32).unwrap_or(0);
+        self.narrowed.iter().any(|mask| mask & bit != 0)
     }
 
     /// One decision with everything that led to it.
@@ -109,8 +120,9 @@ impl Engine {
         let mut outputs = Vec::with_capacity(self.tables.outputs.len());
         for output in 0..self.tables.outputs.len() {
             let mut stages = Vec::new();
-            let value = self.fuse(output, Some(&mut stages));
+            let (value, narrowed) = self.fuse(output, Some(&mut stages));
             self.decision[output] = value;
+            self.narrowed[output] = narrowed;
             outputs.push((value, stages));
         }
         Ok(trace::build(self, inputs, outputs))
@@ -172,7 +184,7 @@ impl Engine {
     }
 
     /// Lexicographic selection for one output over the behaviours in priority order.
-    fn fuse(&mut self, output: usize, stages: Option<&mut Vec<Stage>>) -> f64 {
+    fn fuse(&mut self, output: usize, stages: Option<&mut Vec<Stage>>) -> (f64, u64) {
         let tables = &*self.tables;
         let outputs = tables.outputs.len();
         let objectives = tables.priority.iter().map(|&b| {

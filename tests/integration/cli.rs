@@ -231,7 +231,7 @@ fn malformed_files_never_crash() {
 }
 
 #[test]
-fn the_default_job_runs_the_bundled_controller_on_the_bundled_situations() {
+fn the_default_job_runs_the_bundled_controller_on_every_bundled_scenario() {
     let out = bbfm(&[]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
@@ -239,8 +239,24 @@ fn the_default_job_runs_the_bundled_controller_on_the_bundled_situations() {
         stdout.contains("rules/bbfm.bbfm: ok: 3 behaviours"),
         "{stdout}"
     );
-    assert!(
-        stdout.contains("decisions on examples/situations.csv"),
-        "{stdout}"
+    let scenarios = super::common::files_with_extension("scenarios", "toml").len();
+    let runs = format!(
+        "{} runs of {scenarios} scenarios; report written to report/",
+        15 * scenarios
     );
+    assert!(stdout.contains(&runs), "{stdout}");
+    assert!(stdout.contains("| scenario1 | 15 |"), "{stdout}");
+    assert!(root().join("report/summary.md").is_file());
+}
+
+#[test]
+fn eval_csv_runs_the_bundled_situations() {
+    let out = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        "examples/situations.csv",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout).lines().count(), 12);
 }

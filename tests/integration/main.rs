@@ -8,3 +8,4 @@ mod lint;
 mod properties;
 mod readme;
 mod rules;
+mod sim;

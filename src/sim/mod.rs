@@ -1,0 +1,16 @@
+//! Stage 6: the bundled simulator. A differential-drive robot with the
+//! paper's sonar ring in a 2-D world, driven by any compiled controller, with
+//! the paper's metrics (section 3).
+//!
+//! It knows the engine (to decide) and nothing of text or files: scenarios
+//! arrive as text plus a loader for the maps they name.
+
+pub mod geometry;
+pub mod map;
+pub mod noise;
+pub mod robot;
+pub mod run;
+pub mod scenario;
+pub mod sonar;
+pub mod summary;
+pub mod world;

@@ -1,0 +1,269 @@
+//! One run: sense, decide, drive, until the robot reaches the target, hits
+//! something, runs out of time or stops making progress.
+//!
+//! The controller sees the pose from the (optionally noisy) wheel encoders,
+//! as the paper's robot does; collisions and the outcome are judged on the
+//! true pose. Each control period is driven in sub-steps no longer than a
+//! quarter of the body radius, so no wall is tunnelled through at full speed.
+
+use super::geometry::{Point, wrap};
+use super::noise::Noise;
+use super::robot::Pose;
+use super::scenario::Scenario;
+use crate::engine::Engine;
+use serde::Serialize;
+
+/// The signals the simulator offers a controller, by input name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Signal {
+    Left,
+    Front,
+    Right,
+    Alpha,
+    Rho,
+    Progress,
+    Sensor(usize),
+}
+
+/// How a controller's inputs and outputs map onto the simulator's signals.
+#[derive(Debug, Clone)]
+pub struct Binding {
+    inputs: Vec<Signal>,
+    u: usize,
+    omega: usize,
+}
+
+/// The input names the simulator provides.
+pub const SIGNALS: &str = "d_l, d_f, d_r (sonar groups, eq. 4), alpha (eq. 2), rho (eq. 1), e_d (eq. 3), d_1 ... d_8 (single sensors)";
+
+impl Binding {
+    /// Binds the controller's inputs by name; outputs must be `u` and `omega`.
+    pub fn new(engine: &Engine) -> Result<Binding, String> {
+        let tables = engine.tables();
+        let inputs = tables
+            .inputs
+            .iter()
+            .map(|input| match input.name.as_str() {
+                "d_l" => Ok(Signal::Left),
+                "d_f" => Ok(Signal::Front),
+                "d_r" => Ok(Signal::Right),
+                "alpha" => Ok(Signal::Alpha),
+                "rho" => Ok(Signal::Rho),
+                "e_d" => Ok(Signal::Progress),
+                name => name
+                    .strip_prefix("d_")
+                    .and_then(|n| n.parse::<usize>().ok())
+                    .filter(|n| *n >= 1)
+                    .map(|n| Signal::Sensor(n - 1))
+                    .ok_or_else(|| format!("the simulator has no signal `{name}` for the controller's input; it provides {SIGNALS}")),
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let output = |name: &str| {
+            tables
+                .outputs
+                .iter()
+                .position(|o| o.name == name)
+                .ok_or_else(|| format!("the controller has no output `{name}`; the simulator drives the robot with outputs `u` (m/s) and `omega` (rad/s)"))
+        };
+        Ok(Binding {
+            inputs,
+            u: output("u")?,
+            omega: output("omega")?,
+        })
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    Reached,
+    Collision,
+    Timeout,
+    Stuck,
+}
+
+/// One control step, for traces and plots.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Step {
+    pub t: f64,
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+    pub u: f64,
+    pub omega: f64,
+    pub d_l: f64,
+    pub d_f: f64,
+    pub d_r: f64,
+    pub rho: f64,
+    pub alpha: f64,
+    pub clearance: f64,
+}
+
+/// What one run did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Run {
+    pub outcome: Outcome,
+    pub distance_m: f64,
+    pub time_s: f64,
+    /// Mean |theta_i - theta_(i-1)| per control step, degrees (the paper's smoothness).
+    pub smoothness_deg: f64,
+    pub target_error_m: f64,
+    pub u_avg: f64,
+    pub min_clearance_m: f64,
+    /// Per behaviour (by name), the share of steps in which it narrowed a set.
+    pub narrowed_share: Vec<(String, f64)>,
+    #[serde(skip)]
+    pub steps: Vec<Step>,
+}
+
+/// Runs `scenario` once with noise seed `seed`.
+pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u64) -> Run {
+    let mut rng = Noise::new(seed);
+    let robot = scenario.robot;
+    let dt = scenario.control_period_s;
+    let max_steps = (scenario.time_limit_s / dt).ceil() as usize;
+    let stuck_steps = (scenario.stuck_time_s / dt).ceil().max(1.0) as usize;
+    let mut truth = scenario.start;
+    let mut believed = scenario.start;
+    let rho_of = |pose: &Pose| (scenario.goal - pose.position).norm();
+    let mut previous_rho = rho_of(&believed);
+    let mut command = (0.0, 0.0);
+    let mut inputs = vec![0.0; binding.inputs.len()];
+    let priority = engine.tables().priority.clone();
+    let mut narrowed = vec![0usize; priority.len()];
+    let (mut distance, mut turned, mut u_sum) = (0.0, 0.0, 0.0);
+    let mut min_clearance = f64::INFINITY;
+    let (mut best_rho, mut best_at) = (rho_of(&truth), 0usize);
+    let mut steps = Vec::new();
+    let mut outcome = Outcome::Timeout;
+    let mut taken = 0;
+    for step in 0..max_steps {
+        let clearance = scenario.world.clearance(&truth.position, 10.0) - robot.body_radius_m;
+        min_clearance = min_clearance.min(clearance);
+        if rho_of(&truth) <= scenario.tolerance_m {
+            outcome = Outcome::Reached;
+            break;
+        }
+        if step >= best_at + stuck_steps {
+            outcome = Outcome::Stuck;
+            break;
+        }
+        let readings = scenario.sonar.read(
+            &scenario.world,
+            &truth,
+            robot.body_radius_m,
+            &scenario.sonar_noise,
+            &mut rng,
+        );
+        let rho = rho_of(&believed);
+        let to_goal = scenario.goal - believed.position;
+        let alpha = wrap(to_goal.y.atan2(to_goal.x) - believed.theta);
+        let progress = if step == 0 { 0.0 } else { rho - previous_rho };
+        previous_rho = rho;
+        for (value, signal) in inputs.iter_mut().zip(&binding.inputs) {
+            *value = match signal {
+                Signal::Left => readings.left,
+                Signal::Front => readings.front,
+                Signal::Right => readings.right,
+                Signal::Alpha => alpha,
+                Signal::Rho => rho,
+                Signal::Progress => progress,
+                Signal::Sensor(i) => readings
+                    .sensors
+                    .get(*i)
+                    .copied()
+                    .unwrap_or(scenario.sonar.range_m),
+            };
+        }
+        let asked = match engine.decide(&inputs) {
+            Ok(decision) => (decision[binding.u], decision[binding.omega]),
+            Err(_) => (0.0, 0.0), // inputs are never NaN here; stop rather than guess
+        };
+        for (k, count) in narrowed.iter_mut().enumerate() {
+            if engine.narrowed_any(k) {
+                *count += 1;
+            }
+        }
+        command = robot.feasible(asked, command, dt);
+        let (u, omega) = command;
+        steps.push(Step {
+            t: step as f64 * dt,
+            x: truth.position.x,
+            y: truth.position.y,
+            theta: truth.theta,
+            u,
+            omega,
+            d_l: readings.left,
+            d_f: readings.front,
+            d_r: readings.right,
+            rho,
+            alpha,
+            clearance,
+        });
+        // Drive the period in short sub-steps, checking for contact after each.
+        let substeps = ((u * dt) / (robot.body_radius_m / 4.0)).ceil().max(1.0) as usize;
+        let h = dt / substeps as f64;
+        let before = truth.theta;
+        let mut hit = false;
+        for _ in 0..substeps {
+            let next = truth.advanced(u, omega, h);
+            distance += (next.position - truth.position).norm();
+            truth = next;
+            if scenario.world.clearance(&truth.position, 10.0) < robot.body_radius_m {
+                hit = true;
+                break;
+            }
+        }
+        turned += wrap(truth.theta - before).abs();
+        u_sum += u;
+        taken = step + 1;
+        let (nu, nomega) = if scenario.odometry_noise > 0.0 {
+            (
+                u * (1.0 + scenario.odometry_noise * rng.normal()),
+                omega * (1.0 + scenario.odometry_noise * rng.normal()),
+            )
+        } else {
+            (u, omega)
+        };
+        believed = believed.advanced(nu, nomega, dt);
+        if scenario.odometry_noise == 0.0 {
+            believed = truth; // exact encoders: the sub-stepped truth is the reference
+        }
+        if hit {
+            outcome = Outcome::Collision;
+            min_clearance = min_clearance
+                .min(scenario.world.clearance(&truth.position, 10.0) - robot.body_radius_m);
+            break;
+        }
+        let rho_now = rho_of(&truth);
+        if rho_now < best_rho - 0.05 {
+            (best_rho, best_at) = (rho_now, step + 1);
+        }
+    }
+    let steps_f = taken.max(1) as f64;
+    Run {
+        outcome,
+        distance_m: distance,
+        time_s: taken as f64 * dt,
+        smoothness_deg: (turned / steps_f).to_degrees(),
+        target_error_m: rho_of(&truth),
+        u_avg: u_sum / steps_f,
+        min_clearance_m: min_clearance,
+        narrowed_share: priority
+            .iter()
+            .zip(&narrowed)
+            .map(|(&b, &n)| {
+                (
+                    engine.tables().behaviours[b].name.clone(),
+                    n as f64 / steps_f,
+                )
+            })
+            .collect(),
+        steps,
+    }
+}
+
+/// The position where a run ended.
+pub fn end_point(run: &Run) -> Option<Point> {
+    run.steps.last().map(|s| Point::new(s.x, s.y))
+}

@@ -1,0 +1,202 @@
+//! The simulator: runs against closed forms, collisions, bad scenarios, and
+//! a snapshot of every bundled scenario's metrics for fixed seeds.
+
+use super::common::{build, files_with_extension, relative, root, source};
+use bbfm::engine::Engine;
+use bbfm::sim::run::{Binding, Outcome, run};
+use bbfm::sim::scenario::{Scenario, load};
+use std::path::Path;
+use std::process::Command;
+
+/// A controller that always drives straight at `u`, reading only rho.
+fn straight(u: f64) -> Engine {
+    let text = format!(
+        "input rho in [0, 100] {{ Any = trapezoid(0, 0, 100, 100) }}
+output u in [0, 1.3] step 0.01 {{ Go = singleton({u}) }}
+output omega in [-4.3, 4.3] step 0.01 {{ Zero = singleton(0) }}
+behaviour go {{ table (rho) => (u, omega) {{\n - => Go Zero\n }} }}
+fusion lexicographic {{ priority go  tiebreak u largest  tiebreak omega smallest_magnitude }}"
+    );
+    let file = bbfm::source::SourceFile::new("straight", text);
+    let (_, tables) = bbfm::frontend::build(&file)
+        .unwrap_or_else(|d| panic!("{}", bbfm::render::render(&file, &d)));
+    Engine::new(tables)
+}
+
+fn scenario(text: &str) -> Scenario {
+    let file = bbfm::source::SourceFile::new("test.toml", text);
+    let read = |p: &Path| std::fs::read(root().join(p)).map_err(|e| e.to_string());
+    load(&file, Path::new("scenarios"), &read)
+        .unwrap_or_else(|f| panic!("{}", bbfm::render::render(&f.file, &f.diagnostics)))
+}
+
+#[test]
+fn driving_straight_matches_the_closed_form_metrics() {
+    let mut engine = straight(1.0);
+    let binding = Binding::new(&engine).expect("binds");
+    let s = scenario("start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\n");
+    let r = run(&s, &mut engine, &binding, 1);
+    assert_eq!(r.outcome, Outcome::Reached);
+    // 1 m/s for 5 m: reached within the 0.05 m tolerance after 49-50 periods of 0.1 s.
+    assert!((r.time_s - 5.0).abs() <= 0.11, "{}", r.time_s);
+    assert!((r.distance_m - r.time_s * 1.0).abs() < 1e-9);
+    assert_eq!(r.smoothness_deg, 0.0);
+    assert!(r.target_error_m <= 0.05);
+    assert!((r.u_avg - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_thin_wall_is_hit_at_full_speed_not_tunnelled() {
+    let mut engine = straight(1.3);
+    let binding = Binding::new(&engine).expect("binds");
+    let s = scenario(
+        "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\n[[rectangle]]\nmin = [2.0, -1.0]\nmax = [2.01, 1.0]\n",
+    );
+    let r = run(&s, &mut engine, &binding, 1);
+    assert_eq!(r.outcome, Outcome::Collision);
+    let last = r.steps.last().expect("steps");
+    assert!(last.x < 2.0, "the robot passed the wall: {}", last.x);
+}
+
+#[test]
+fn no_progress_ends_as_stuck_and_time_as_timeout() {
+    let mut engine = straight(0.0);
+    let binding = Binding::new(&engine).expect("binds");
+    let stuck = scenario(
+        "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\nstuck_time_s = 3\n",
+    );
+    let r = run(&stuck, &mut engine, &binding, 1);
+    assert_eq!(r.outcome, Outcome::Stuck);
+    assert!((r.time_s - 3.0).abs() < 0.11);
+    let timeout = scenario(
+        "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 50, y = 0 }\ntime_limit_s = 2\n",
+    );
+    let mut fast = straight(1.0);
+    assert_eq!(
+        run(&timeout, &mut fast, &binding, 1).outcome,
+        Outcome::Timeout
+    );
+}
+
+#[test]
+fn a_controller_with_unknown_signals_is_refused() {
+    let file = bbfm::source::SourceFile::new(
+        "x",
+        "input lidar in [0, 1] { A = sshape(0, 1) }\noutput u in [0, 1] step 0.5 { S = singleton(0) }\noutput omega in [-1, 1] step 0.5 { Z = singleton(0) }\nbehaviour b { table (lidar) => (u, omega) {\n A => S Z\n } }\nfusion lexicographic { priority b  tiebreak u largest  tiebreak omega largest }",
+    );
+    let (_, tables) = bbfm::frontend::build(&file).expect("valid");
+    let error = Binding::new(&Engine::new(tables)).expect_err("no such signal");
+    assert!(
+        error.contains("no signal `lidar`") && error.contains("d_l, d_f, d_r"),
+        "{error}"
+    );
+}
+
+#[test]
+fn bundled_scenarios_metrics_for_fixed_seeds() {
+    let (_, tables) = build("rules/bbfm.bbfm");
+    let engine = Engine::new(tables);
+    let binding = Binding::new(&engine).expect("binds");
+    let mut text = String::new();
+    for path in files_with_extension("scenarios", "toml") {
+        let file = source(&relative(&path));
+        let read = |p: &Path| std::fs::read(p).map_err(|e| e.to_string());
+        let s = load(&file, path.parent().expect("a folder"), &read)
+            .unwrap_or_else(|f| panic!("{}", bbfm::render::render(&f.file, &f.diagnostics)));
+        for seed in [1, 2] {
+            let r = run(&s, &mut engine.clone(), &binding, seed);
+            text.push_str(&format!(
+                "{:<11} seed {seed}: {:<9} distance {:.2} m, time {:.1} s, smoothness {:.2} deg, target error {:.3} m, u avg {:.2}, min clearance {:.3} m\n",
+                s.name,
+                format!("{:?}", r.outcome).to_lowercase(),
+                r.distance_m,
+                r.time_s,
+                r.smoothness_deg,
+                r.target_error_m,
+                r.u_avg,
+                r.min_clearance_m
+            ));
+        }
+    }
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn results_do_not_depend_on_the_number_of_threads() {
+    let run_with = |threads: &str| {
+        Command::new(env!("CARGO_BIN_EXE_bbfm"))
+            .args(["sim", "scenarios/scenario1.toml", "--runs", "4", "--json"])
+            .env("RAYON_NUM_THREADS", threads)
+            .current_dir(root())
+            .output()
+            .expect("runs")
+            .stdout
+    };
+    assert_eq!(run_with("1"), run_with("2"));
+}
+
+#[test]
+fn bad_scenarios_give_file_line_column_errors() {
+    let cases = [
+        (
+            "malformed.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 \ngoal = { x = 1, y = 1 }\n",
+            "malformed.toml:2:1",
+        ),
+        (
+            "unknown-key.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\nspeed = 3\n",
+            "unknown-key.toml:3:1",
+        ),
+        (
+            "inside.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 3, y = 3 }\n[[circle]]\ncenter = [0.1, 0]\nradius = 0.5\n",
+            "inside.toml:1:9",
+        ),
+        (
+            "no-map.toml",
+            "map = \"missing.yaml\"\nstart = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\n",
+            "no-map.toml:1:7",
+        ),
+        (
+            "no-goal.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\n",
+            "missing field `goal`",
+        ),
+    ];
+    let dir = std::env::temp_dir().join(format!("bbfm-sim-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    std::fs::write(
+        dir.join("bad.yaml"),
+        "image: bad.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+    )
+    .expect("write");
+    std::fs::write(dir.join("bad.pgm"), "P5\n10 10\n255\n").expect("write");
+    std::fs::write(
+        dir.join("bad-map.toml"),
+        "map = \"bad.yaml\"\nstart = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\n",
+    )
+    .expect("write");
+    for (name, text, expected) in
+        cases
+            .iter()
+            .map(|(n, t, e)| (*n, *t, *e))
+            .chain([("bad-map.toml", "", "bad.yaml:1:8")])
+    {
+        let path = dir.join(name);
+        if !text.is_empty() {
+            std::fs::write(&path, text).expect("write");
+        }
+        let out = Command::new(env!("CARGO_BIN_EXE_bbfm"))
+            .args(["sim", path.to_str().expect("utf-8"), "--runs", "1"])
+            .current_dir(root())
+            .output()
+            .expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{name}: {stderr}");
+        assert!(
+            stderr.contains(expected) && !stderr.contains("panicked"),
+            "{name}: expected `{expected}` in\n{stderr}"
+        );
+    }
+}
