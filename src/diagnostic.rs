@@ -184,6 +184,10 @@ pub enum Problem {
         message: String,
         help: String,
     },
+    TooLarge {
+        what: String,
+        limit: usize,
+    },
 }
 
 /// The tie-break names the language accepts.
@@ -235,6 +239,7 @@ impl Problem {
             ScenarioSyntax { .. } => ("E0401", "scenario-syntax"),
             ScenarioInvalid { .. } => ("E0402", "scenario-invalid"),
             MapInvalid { .. } => ("E0403", "map-invalid"),
+            TooLarge { .. } => ("E0209", "controller-too-large"),
         }
     }
 
@@ -256,7 +261,7 @@ impl Problem {
                 Some("rule files are plain UTF-8 text; is this the right file?".into()),
             ),
             TooDeep { limit } => (
-                format!("brackets nested more than {limit} deep"),
+                format!("brackets or `not`s nested more than {limit} deep"),
                 "too deep".into(),
                 Some("split the expression into simpler rules".into()),
             ),
@@ -530,6 +535,11 @@ impl Problem {
                 help,
             } => (message.clone(), label.clone(), Some(help.clone())),
             MapInvalid { message, help } => (message.clone(), "here".into(), Some(help.clone())),
+            TooLarge { what, limit } => (
+                format!("the controller has too many {what}: more than {limit}"),
+                "the limit is reached here".into(),
+                Some("split the controller, or use coarser output steps".into()),
+            ),
             RowWidth { expected, found } => (
                 format!("this row has {found} fields, the header has {expected}"),
                 "here".into(),

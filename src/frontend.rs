@@ -25,6 +25,9 @@ impl Analysis {
     }
 }
 
+/// At most this many diagnostics are reported per file.
+pub const MAX_DIAGNOSTICS: usize = 500;
+
 /// Parses, lowers and checks a file, collecting every diagnostic.
 pub fn analyse(source: &SourceFile) -> Analysis {
     let (file, mut diagnostics) = parse(&source.text);
@@ -32,6 +35,15 @@ pub fn analyse(source: &SourceFile) -> Analysis {
     diagnostics.extend(names);
     diagnostics.extend(check(&controller));
     diagnostic::sort(&mut diagnostics);
+    // A file of 100,000 broken lines needs no 100,000 messages.
+    if diagnostics.len() > MAX_DIAGNOSTICS {
+        let hidden = diagnostics.len() - MAX_DIAGNOSTICS;
+        diagnostics.truncate(MAX_DIAGNOSTICS);
+        if let Some(last) = diagnostics.last_mut() {
+            last.message
+                .push_str(&format!(" (and {hidden} more errors not shown)"));
+        }
+    }
     Analysis {
         controller,
         diagnostics,

@@ -17,6 +17,7 @@ pub mod lint;
 pub mod membership;
 pub mod reference;
 pub mod render;
+pub mod rng;
 pub mod sim;
 pub mod source;
 pub mod suggest;

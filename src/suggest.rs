@@ -5,7 +5,15 @@
 /// enough for the suggestion to be plausible: at most a third of the length,
 /// so a one- or two-letter name is only matched up to case.
 pub fn closest<'a>(wanted: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<String> {
-    let candidates: Vec<&str> = candidates.into_iter().collect();
+    // Names longer than this are not typos worth a quadratic comparison.
+    const LONGEST: usize = 64;
+    let candidates: Vec<&str> = candidates
+        .into_iter()
+        .filter(|c| c.len() <= LONGEST)
+        .collect();
+    if wanted.len() > LONGEST {
+        return None;
+    }
     if let Some(same) = candidates
         .iter()
         .find(|c| c.eq_ignore_ascii_case(wanted) && **c != wanted)

@@ -14,8 +14,33 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
     for variable in controller.inputs.iter().chain(&controller.outputs) {
         check_variable(variable, &mut diagnostics);
     }
+    // Every output term is sampled on its grid: bound the tables' memory.
+    let samples: f64 = controller
+        .outputs
+        .iter()
+        .filter_map(|v| {
+            grid_points(v)
+                .filter(|p| *p <= MAX_GRID_POINTS as f64)
+                .map(|p| v.terms.len() as f64 * p)
+        })
+        .sum();
+    if samples > MAX_SAMPLES as f64
+        && let Some(widest) = controller.outputs.iter().max_by(|a, b| {
+            grid_points(a)
+                .unwrap_or(0.0)
+                .total_cmp(&grid_points(b).unwrap_or(0.0))
+        })
+    {
+        diagnostics.push(
+            Problem::TooLarge {
+                what: "sampled output memberships (terms x grid points)".into(),
+                limit: MAX_SAMPLES,
+            }
+            .at(widest.step_span),
+        );
+    }
     for behaviour in &controller.behaviours {
-        if !(0.0..=1.0).contains(&behaviour.threshold) {
+        if behaviour.threshold.is_finite() && !(0.0..=1.0).contains(&behaviour.threshold) {
             diagnostics.push(
                 Problem::OutOfUnitRange {
                     setting: "threshold",
@@ -25,7 +50,7 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
             );
         }
         for rule in &behaviour.rules {
-            if !(0.0..=1.0).contains(&rule.weight) {
+            if rule.weight.is_finite() && !(0.0..=1.0).contains(&rule.weight) {
                 diagnostics.push(
                     Problem::OutOfUnitRange {
                         setting: "weight",
@@ -41,7 +66,7 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
         tolerance_span,
         ..
     } = &controller.fusion;
-    if !(0.0..=1.0).contains(tolerance) {
+    if tolerance.is_finite() && !(0.0..=1.0).contains(tolerance) {
         diagnostics.push(
             Problem::OutOfUnitRange {
                 setting: "tolerance",
@@ -67,11 +92,10 @@ fn check_variable(variable: &Variable, diagnostics: &mut Vec<Diagnostic>) {
     if let Some(step) = variable.step.filter(|s| s.is_finite()) {
         if step <= 0.0 {
             diagnostics.push(Problem::StepNotPositive { step }.at(variable.step_span));
-        } else if finite && variable.max > variable.min {
-            let points = (variable.max - variable.min) / step + 1.0;
-            if points > MAX_GRID_POINTS as f64 {
-                diagnostics.push(Problem::TooManyPoints { points }.at(variable.step_span));
-            }
+        } else if let Some(points) = grid_points(variable)
+            && points > MAX_GRID_POINTS as f64
+        {
+            diagnostics.push(Problem::TooManyPoints { points }.at(variable.step_span));
         }
     }
     for term in &variable.terms {
@@ -85,6 +109,18 @@ fn check_variable(variable: &Variable, diagnostics: &mut Vec<Diagnostic>) {
             diagnostics.push(problem.at(parameter.copied().unwrap_or(term.args_span)));
         }
     }
+}
+
+/// At most this many sampled output memberships in all (8 bytes each).
+pub const MAX_SAMPLES: usize = 20_000_000;
+
+/// The number of grid points of an output, as `Variable::grid_len` counts
+/// them but in floating point (no overflow for absurd universes).
+fn grid_points(variable: &Variable) -> Option<f64> {
+    let step = variable.step.filter(|s| s.is_finite() && *s > 0.0)?;
+    let span = variable.max / step - variable.min / step;
+    (variable.min.is_finite() && variable.max.is_finite() && span > 0.0)
+        .then(|| (span + 1e-9).floor() + 1.0)
 }
 
 /// What is wrong with a term's parameters, if anything.

@@ -22,7 +22,7 @@ pub fn run(files: &[PathBuf]) -> u8 {
         } else {
             let c = &analysis.controller;
             let rules: usize = c.behaviours.iter().map(|b| b.rules.len()).sum();
-            println!(
+            outln!(
                 "{}: ok ({} inputs, {} outputs, {} behaviours, {} rules)",
                 source.name,
                 c.inputs.len(),

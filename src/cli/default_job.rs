@@ -22,7 +22,7 @@ pub fn run() -> u8 {
         Err(code) => return code,
     };
     let rules: usize = controller.behaviours.iter().map(|b| b.rules.len()).sum();
-    println!(
+    outln!(
         "{}: ok: {} behaviours, {} rules",
         source.name,
         controller.behaviours.len(),
@@ -32,7 +32,7 @@ pub fn run() -> u8 {
     let binding = match Binding::new(&engine) {
         Ok(b) => b,
         Err(message) => {
-            eprintln!("error: {}: {message}", source.name);
+            errln!("error: {}: {message}", source.name);
             return INPUT_ERRORS;
         }
     };
@@ -42,7 +42,7 @@ pub fn run() -> u8 {
             .filter(|p| p.extension().is_some_and(|e| e == "toml"))
             .collect(),
         Err(error) => {
-            eprintln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
+            errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
             return USAGE;
         }
     };
@@ -66,14 +66,14 @@ pub fn run() -> u8 {
         })
         .collect();
     if let Err(error) = write_out(Path::new(DEFAULT_REPORT), &scenarios, &results, &summaries) {
-        eprintln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
+        errln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
         return USAGE;
     }
     let total: usize = results.iter().map(Vec::len).sum();
-    println!(
+    outln!(
         "{total} runs of {} scenarios; report written to {DEFAULT_REPORT}/ (summary.md, per-step traces)\n",
         scenarios.len()
     );
-    print!("{}", table(&summaries));
+    out!("{}", table(&summaries));
     OK
 }

@@ -21,11 +21,11 @@ pub fn tables(path: &Path) -> u8 {
 fn print_json(value: &impl serde::Serialize) -> u8 {
     match serde_json::to_string_pretty(value) {
         Ok(text) => {
-            println!("{text}");
+            outln!("{text}");
             OK
         }
         Err(error) => {
-            eprintln!("error: cannot serialise: {error}");
+            errln!("error: cannot serialise: {error}");
             super::USAGE
         }
     }

@@ -92,14 +92,14 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
     let inputs = match inputs_from_sets(engine, &args.set) {
         Ok(inputs) => inputs,
         Err(message) => {
-            eprintln!("error: {message}");
+            errln!("error: {message}");
             return USAGE;
         }
     };
     let trace = match engine.decide_traced(&inputs) {
         Ok(trace) => trace,
         Err(error) => {
-            eprintln!("error: {error}");
+            errln!("error: {error}");
             return INPUT_ERRORS;
         }
     };
@@ -113,16 +113,16 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
         if args.trace {
             document["trace"] = serde_json::to_value(&trace).unwrap_or_default();
         }
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&document).unwrap_or_default()
         );
     } else {
         if args.trace {
-            print!("{}", describe(&trace));
+            out!("{}", describe(&trace));
         }
         for output in &trace.outputs {
-            println!("{} = {}", output.name, format_value(output.value));
+            outln!("{} = {}", output.name, format_value(output.value));
         }
     }
     OK
@@ -263,7 +263,7 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
         let decision = match engine.decide(row) {
             Ok(decision) => decision,
             Err(error) => {
-                eprintln!("error: {}: {error}", source.name);
+                errln!("error: {}: {error}", source.name);
                 return INPUT_ERRORS;
             }
         };
@@ -275,6 +275,6 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
             .collect();
         let _ = writeln!(text, "{}", cells.join(","));
     }
-    print!("{text}");
+    out!("{text}");
     OK
 }

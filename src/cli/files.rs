@@ -8,14 +8,36 @@ use crate::render::{render, summary};
 use crate::source::{SourceFile, Span};
 use std::path::Path;
 
+/// The largest input file bbfm reads.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
 /// A file's text, or the exit code after reporting why it could not be had.
 /// A file that is not UTF-8 is reported as a diagnostic at its first bad byte.
 pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|error| {
-        eprintln!("error: cannot read `{name}`: {error}");
+    // Only regular files of sane size: /dev/zero or a FIFO must not hang the run.
+    match std::fs::metadata(path) {
+        Ok(meta) if !meta.is_file() => {
+            errln!("error: cannot read `{name}`: not a regular file");
+            return Err(USAGE);
+        }
+        Ok(meta) if meta.len() > MAX_FILE_BYTES => {
+            errln!(
+                "error: cannot read `{name}`: {} bytes, more than the {MAX_FILE_BYTES} bbfm reads",
+                meta.len()
+            );
+            return Err(USAGE);
+        }
+        _ => {}
+    }
+    let mut bytes = std::fs::read(path).map_err(|error| {
+        errln!("error: cannot read `{name}`: {error}");
         USAGE
     })?;
+    // A UTF-8 byte order mark is not part of the text.
+    if bytes.starts_with(&[0xEF, 0xBB, 0xBF]) {
+        bytes.drain(..3);
+    }
     match String::from_utf8(bytes) {
         Ok(text) => Ok(SourceFile::new(name, text)),
         Err(error) => {
@@ -33,9 +55,9 @@ pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
     if diagnostics.is_empty() {
         return;
     }
-    eprint!("{}", render(file, diagnostics));
+    err!("{}", render(file, diagnostics));
     if let Some(line) = summary(file, diagnostics) {
-        eprintln!("{line}");
+        errln!("{line}");
     }
 }
 

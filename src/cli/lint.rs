@@ -75,7 +75,7 @@ pub fn run(args: &LintArgs) -> u8 {
     let options = match options(args) {
         Ok(options) => options,
         Err(message) => {
-            eprintln!("error: {message}");
+            errln!("error: {message}");
             return USAGE;
         }
     };
@@ -97,14 +97,14 @@ pub fn run(args: &LintArgs) -> u8 {
             Format::Text => {
                 report(&source, &diagnostics);
                 if diagnostics.is_empty() {
-                    println!("{}: no findings", source.name);
+                    outln!("{}: no findings", source.name);
                 }
             }
             Format::Json => json.push(file_json(&source, &diagnostics)),
         }
     }
     if args.format == Format::Json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&json).unwrap_or_default()
         );
@@ -145,16 +145,19 @@ pub fn explain(code: &str) -> u8 {
                 Level::Warn => "a warning",
                 Level::Deny => "an error",
             };
-            println!(
+            outln!(
                 "{} {}: {}\n\nBy default {level}.\n\n{}",
-                lint.code, lint.name, lint.summary, lint.doc
+                lint.code,
+                lint.name,
+                lint.summary,
+                lint.doc
             );
             OK
         }
         None => {
-            eprintln!("error: `{code}` is not a lint code or name; the lints are:");
+            errln!("error: `{code}` is not a lint code or name; the lints are:");
             for lint in lint::LINTS {
-                eprintln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
+                errln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
             }
             USAGE
         }

@@ -2,6 +2,39 @@
 //! prints. Every command returns an exit code: 0 ok, 1 the input has errors,
 //! 2 usage or I/O error.
 
+/// `print!` to stdout that never panics: a closed pipe (`bbfm ... | head`)
+/// or a full disk is not a reason to crash, so write errors are ignored.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
+/// `eprint!` that never panics.
+macro_rules! err {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
+
+/// `eprintln!` that never panics.
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
+
+/// `println!` that never panics; see `out!`.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
 mod check;
 mod default_job;
 mod dump;
@@ -60,7 +93,12 @@ pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(error) => {
-            let _ = error.print();
+            // Help and version go to stdout, usage errors to stderr.
+            if error.use_stderr() {
+                err!("{}", error.render());
+            } else {
+                out!("{}", error.render());
+            }
             return ExitCode::from(if error.use_stderr() { USAGE } else { OK });
         }
     };

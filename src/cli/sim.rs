@@ -76,7 +76,7 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     let binding = match Binding::new(&engine) {
         Ok(b) => b,
         Err(message) => {
-            eprintln!("error: {}: {message}", args.controller.display());
+            errln!("error: {}: {message}", args.controller.display());
             return INPUT_ERRORS;
         }
     };
@@ -92,7 +92,7 @@ pub fn run_cli(args: &SimArgs) -> u8 {
         return code;
     }
     if args.runs == Some(0) {
-        eprintln!("error: --runs must be at least 1");
+        errln!("error: --runs must be at least 1");
         return USAGE;
     }
     let results = run_all(&scenarios, &engine, &binding, args.runs, args.seed);
@@ -109,13 +109,13 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, &scenarios, &results, &summaries)
     {
-        eprintln!("error: cannot write `{}`: {error}", dir.display());
+        errln!("error: cannot write `{}`: {error}", dir.display());
         return USAGE;
     }
     if args.json {
-        println!("{}", json(&scenarios, &results, &summaries));
+        outln!("{}", json(&scenarios, &results, &summaries));
     } else {
-        print!("{}", table(&summaries));
+        out!("{}", table(&summaries));
     }
     OK
 }

@@ -11,6 +11,10 @@ use crate::membership::ShapeError;
 use crate::syntax::ast;
 use std::collections::{HashMap, HashSet};
 
+/// At most this many terms in a controller, counting a shared set once per
+/// variable that uses it; far beyond any rule base, it bounds memory.
+pub const MAX_TERMS: usize = 100_000;
+
 /// Lowers a parsed file to the IR, with one diagnostic per unresolved name.
 pub fn lower(file: &ast::File) -> (Controller, Vec<Diagnostic>) {
     let mut lowering = Lowering::default();
@@ -30,6 +34,8 @@ struct Lowering {
     diagnostics: Vec<Diagnostic>,
     /// Names of items that did not parse: references to them are not reported.
     broken: HashSet<(String, String)>,
+    /// Terms lowered so far (shared sets count once per variable using them).
+    terms_total: usize,
     /// The label of the rule being lowered, for messages about its cells.
     current_rule: Option<String>,
     current_behaviour: String,
@@ -275,9 +281,20 @@ impl Lowering {
             ast::TermSource::Inline(defs) => (None, Some(self.terms(defs))),
         };
         let (terms, poisoned) = match lowered {
+            Some(l) if self.terms_total + l.terms.len() > MAX_TERMS => {
+                self.error(
+                    Problem::TooLarge {
+                        what: "terms".into(),
+                        limit: MAX_TERMS,
+                    }
+                    .at(decl.name.span),
+                );
+                (Vec::new(), None)
+            }
             Some(l) => (l.terms, Some(l.poisoned)),
             None => (Vec::new(), None),
         };
+        self.terms_total += terms.len();
         let variable = Variable {
             name: decl.name.text.clone(),
             min,
@@ -811,11 +828,16 @@ impl Lowering {
     ) -> Vec<usize> {
         let mut seen = Seen::new("priority entry");
         let mut ranked = Vec::new();
+        let index: HashMap<&str, usize> = behaviours
+            .iter()
+            .enumerate()
+            .map(|(i, b)| (b.name.as_str(), i))
+            .collect();
         for name in order {
             if !seen.insert(name, &mut self.diagnostics) {
                 continue;
             }
-            match behaviours.iter().position(|b| b.name == name.text) {
+            match index.get(name.text.as_str()).copied() {
                 Some(index) => ranked.push(index),
                 None if self.is_broken("behaviour", &name.text) => {}
                 None => self.error(
@@ -827,8 +849,10 @@ impl Lowering {
                 ),
             }
         }
+        let ranked_set: HashSet<usize> = ranked.iter().copied().collect();
+        let named: HashSet<&str> = order.iter().map(|n| n.text.as_str()).collect();
         for (index, behaviour) in behaviours.iter().enumerate() {
-            if !ranked.contains(&index) && !order.iter().any(|n| n.text == behaviour.name) {
+            if !ranked_set.contains(&index) && !named.contains(behaviour.name.as_str()) {
                 self.error(
                     Problem::MissingFromPriority {
                         behaviour: behaviour.name.clone(),

@@ -233,8 +233,9 @@ impl Variable {
     pub fn grid_len(&self) -> usize {
         match self.step {
             Some(step) if step > 0.0 && self.max > self.min => {
-                // The epsilon keeps [0, 1.3] step 0.01 at 131 points despite rounding.
-                ((self.max - self.min) / step + 1e-9).floor() as usize + 1
+                // The epsilon keeps [0, 1.3] step 0.01 at 131 points despite rounding;
+                // max/step - min/step cannot overflow where (max - min)/step can.
+                (self.max / step - self.min / step + 1e-9).floor() as usize + 1
             }
             _ => 0,
         }
@@ -251,8 +252,12 @@ impl Variable {
         match term.shape {
             Shape::Singleton { at } => {
                 let step = self.step.unwrap_or(1.0);
-                let nearest = ((at - self.min) / step).round();
-                if nearest >= 0.0 && nearest as usize == index {
+                // A singleton inside the universe but in the dropped partial
+                // last step belongs to the last grid point.
+                let last = self.grid_len().saturating_sub(1) as f64;
+                let nearest = ((at - self.min) / step).round().min(last);
+                let inside = (self.min..=self.max).contains(&at);
+                if inside && nearest >= 0.0 && nearest as usize == index {
                     1.0
                 } else {
                     0.0

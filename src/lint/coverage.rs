@@ -54,7 +54,8 @@ pub fn strongest_possible(context: &Context, b: usize, r: usize) -> f64 {
             .iter()
             .enumerate()
             .filter_map(|(input, cell)| cell.map(|t| context.fine_inputs[input].peak(t).0))
-            .fold(rule.weight, f64::min);
+            .fold(1.0, f64::min)
+            * rule.weight;
     }
     let mut used = vec![false; context.controller.inputs.len()];
     super::context::mark_inputs(&rule.antecedent, &mut used);
@@ -146,7 +147,47 @@ pub fn uncovered(
     // Rules reading an input outside `inputs` cannot be judged here; callers pass all they read.
     let mut alive = vec![vec![u64::MAX; words]; inputs.len() + 1];
     let mut index = vec![0usize; inputs.len()];
+    if let Sampling::Random(count) = Sampling::of(inputs, samples) {
+        let mut rng = crate::rng::Noise::new(0x5EED);
+        for _ in 0..count {
+            let mut bits = vec![u64::MAX; words];
+            for (slot, mask) in masks.iter().enumerate() {
+                index[slot] = (rng.next_u64() % mask.len() as u64) as usize;
+                bits.iter_mut()
+                    .zip(&mask[index[slot]])
+                    .for_each(|(b, m)| *b &= m);
+            }
+            if bits.iter().all(|w| *w == 0) {
+                gap(&index);
+            }
+        }
+        return;
+    }
     descend(&masks, 0, &mut alive, &mut index, &mut gap);
+}
+
+/// Product grids above this many points are sampled at random (seeded), not walked.
+pub const MAX_WALK: f64 = 4_000_000.0;
+
+/// Whether a product grid is walked whole or sampled.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Sampling {
+    Whole,
+    Random(usize),
+}
+
+impl Sampling {
+    pub fn of(inputs: &[usize], samples: &[Sampled]) -> Sampling {
+        let total: f64 = inputs
+            .iter()
+            .map(|&i| samples[i].points.len() as f64)
+            .product();
+        if total > MAX_WALK {
+            Sampling::Random(MAX_WALK as usize)
+        } else {
+            Sampling::Whole
+        }
+    }
 }
 
 fn descend(
@@ -229,6 +270,10 @@ impl Gaps {
     /// Merges combinations that differ in one input only and together cover
     /// all of its terms into one with `None` ("any") there, until nothing merges.
     pub fn merged(mut self, context: &Context) -> Vec<(Vec<Option<usize>>, Vec<f64>, usize)> {
+        // Merging is quadratic in the gaps; past this many, report them as found.
+        if self.found.len() > 2_000 {
+            return self.found;
+        }
         loop {
             let mut merged_any = false;
             for slot in 0..self.inputs.len() {
@@ -311,6 +356,15 @@ pub fn describe_grid(context: &Context, inputs: &[usize], samples: &[Sampled]) -
             )
         })
         .collect();
-    let total: usize = inputs.iter().map(|&i| samples[i].points.len()).product();
-    format!("{total} points: {}", parts.join(" x "))
+    let total: f64 = inputs
+        .iter()
+        .map(|&i| samples[i].points.len() as f64)
+        .product();
+    match Sampling::of(inputs, samples) {
+        Sampling::Whole => format!("{total} points: {}", parts.join(" x ")),
+        Sampling::Random(n) => format!(
+            "{n} points drawn at random (seeded) from {total:.3e}: {}",
+            parts.join(" x ")
+        ),
+    }
 }

@@ -34,7 +34,8 @@ fn check(context: &Context) -> Vec<Finding> {
             .map(|rule| Covering {
                 behaviour: b,
                 rule,
-                at_least: 0.0,
+                // Below its threshold the behaviour is silent too.
+                at_least: behaviour.threshold,
                 above: context.settings.epsilon,
             })
             .collect();

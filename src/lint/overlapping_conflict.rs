@@ -26,7 +26,7 @@ fn check(context: &Context) -> Vec<Finding> {
                 continue; // identical or shadowed: the other lints say it
             }
             let (r1, r2) = (&behaviour.rules[earlier], &behaviour.rules[later]);
-            let mut together = r1.weight.min(r2.weight);
+            let mut together = 1.0f64;
             let mut witness = Vec::new();
             for (input, (t1, t2)) in c1.iter().zip(c2).enumerate() {
                 let samples = &context.fine_inputs[input];
@@ -42,6 +42,8 @@ fn check(context: &Context) -> Vec<Finding> {
                     num(at)
                 ));
             }
+            // Each rule's strength is its weight times its condition.
+            together *= r1.weight.min(r2.weight);
             if together <= settings.overlap {
                 continue;
             }

@@ -32,6 +32,10 @@ fn check(context: &Context) -> Vec<Finding> {
                 continue;
             };
             let (g, s) = (&behaviour.rules[general], &behaviour.rules[specific]);
+            // A lighter general rule does not fire at least as strongly.
+            if g.weight < s.weight {
+                continue;
+            }
             let differences = context.differing_conclusions(g, s);
             if differences.is_empty() {
                 continue;

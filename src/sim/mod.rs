@@ -7,7 +7,7 @@
 
 pub mod geometry;
 pub mod map;
-pub mod noise;
+
 pub mod robot;
 pub mod run;
 pub mod scenario;

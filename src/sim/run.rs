@@ -7,10 +7,10 @@
 //! quarter of the body radius, so no wall is tunnelled through at full speed.
 
 use super::geometry::{Point, wrap};
-use super::noise::Noise;
 use super::robot::Pose;
 use super::scenario::Scenario;
 use crate::engine::Engine;
+use crate::rng::Noise;
 use serde::Serialize;
 
 /// The signals the simulator offers a controller, by input name.

@@ -8,9 +8,9 @@
 //! inside the cone is never missed at any range up to 4 m.
 
 use super::geometry::{Point, heading};
-use super::noise::Noise;
 use super::robot::Pose;
 use super::world::World;
+use crate::rng::Noise;
 use serde::Deserialize;
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]

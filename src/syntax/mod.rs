@@ -56,11 +56,51 @@ fn reparse(rule: Rule, file: &str, piece: &str, offset: usize) -> Diagnostic {
     }
 }
 
-/// The first bracket nested deeper than `MAX_NESTING`, ignoring comments.
+/// The first bracket (or `not`) nested deeper than `MAX_NESTING`, ignoring
+/// comments. Depth starts again at every line that begins with an item
+/// keyword, so unclosed brackets in many broken items do not add up.
 fn nesting_error(text: &str) -> Option<Diagnostic> {
     let mut depth = 0usize;
+    let mut nots = 0usize;
     let mut in_comment = false;
+    let mut line_start = true;
     for (i, c) in text.char_indices() {
+        if line_start {
+            let rest = text[i..].trim_start_matches([' ', '\t']);
+            if [
+                "terms",
+                "input",
+                "output",
+                "behaviour",
+                "behavior",
+                "fusion",
+            ]
+            .iter()
+            .any(|k| rest.starts_with(k))
+            {
+                depth = 0;
+            }
+        }
+        line_start = c == '\n';
+        // `not not not ...` nests as deeply as brackets do.
+        if !in_comment && c == 'n' && text[i..].starts_with("not") {
+            let before = text[..i].chars().next_back();
+            let after = text[i + 3..].chars().next();
+            let word = |ch: Option<char>| ch.is_some_and(|ch| ch.is_alphanumeric() || ch == '_');
+            if !word(before) && !word(after) {
+                nots += 1;
+                if nots > MAX_NESTING {
+                    return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(i, i + 3)));
+                }
+            }
+        } else if !in_comment
+            && !c.is_whitespace()
+            && c != '('
+            && !text[..i].ends_with("no")
+            && !text[..i].ends_with('n')
+        {
+            nots = 0;
+        }
         match c {
             '\n' => in_comment = false,
             '#' => in_comment = true,

@@ -204,6 +204,11 @@ fn malformed_files_never_crash() {
             .into_bytes(),
         ),
         ("braces.bbfm", "{".repeat(200_000).into_bytes()),
+        (
+            "nots.bbfm",
+            format!("input x in [0,1] {{ A = gaussian(0, 1) }}\nbehaviour b {{ rule r: if {}x is A then u is S }}", "not ".repeat(16_000)).into_bytes(),
+        ),
+        ("unclosed.bbfm", (0..70).map(|i| format!("input x{i} in [0, 1 {{ A = gaussian(0, 1) }}\n")).collect::<String>().into_bytes()),
         ("unterminated.bbfm", b"terms t { N = gaussian(0, ".to_vec()),
     ];
     for (name, bytes) in cases {
@@ -223,6 +228,26 @@ fn malformed_files_never_crash() {
             stderr.len()
         );
     }
+    // Unclosed brackets in many items are many syntax errors, not one nesting error.
+    let unclosed = scratch(
+        "unclosed2.bbfm",
+        (0..70)
+            .map(|i| format!("input x{i} in [0, 1 {{ A = gaussian(0, 1) }}\n"))
+            .collect::<String>()
+            .as_bytes(),
+    );
+    let out = bbfm(&["check", unclosed.to_str().expect("utf-8 path")]);
+    assert_eq!(text(&out.stderr).matches("error[E0001]").count(), 70);
+    // A byte order mark is not text.
+    let mut bom = b"\xef\xbb\xbf".to_vec();
+    bom.extend(std::fs::read(root().join("rules/bbfm.bbfm")).expect("readable"));
+    let out = bbfm(&[
+        "check",
+        scratch("bom.bbfm", &bom).to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    // Not a regular file.
+    assert_eq!(bbfm(&["check", "/dev/null"]).status.code(), Some(2));
     let binary = scratch("binary2.bbfm", b"input x \xff\xfe in [0, 1]");
     let out = bbfm(&["check", binary.to_str().expect("utf-8 path")]);
     assert_eq!(out.status.code(), Some(1));
@@ -247,6 +272,26 @@ fn the_default_job_runs_the_bundled_controller_on_every_bundled_scenario() {
     assert!(stdout.contains(&runs), "{stdout}");
     assert!(stdout.contains("| scenario1 | 15 |"), "{stdout}");
     assert!(root().join("report/summary.md").is_file());
+}
+
+#[test]
+fn a_closed_stdout_is_not_a_crash() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bbfm"))
+        .args(["tables", "rules/bbfm.bbfm"])
+        .current_dir(root())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    drop(child.stdout.take()); // the reader goes away, as with `| head -0`
+    let out = child.wait_with_output().expect("ends");
+    assert!(
+        !text(&out.stderr).contains("panicked"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(out.status.code(), Some(0));
 }
 
 #[test]

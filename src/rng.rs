@@ -1,4 +1,4 @@
-//! Seeded randomness for sensor and odometry noise.
+//! Seeded randomness for the simulator's noise and the linter's sampled grids.
 //!
 //! A small generator of our own (SplitMix64 with Box-Muller normals) rather
 //! than a crate's, so that a seed gives the same run on every platform and
