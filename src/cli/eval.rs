@@ -15,7 +15,7 @@ pub struct EvalArgs {
     #[arg(long = "set", value_name = "NAME=VALUE", conflicts_with = "csv")]
     set: Vec<String>,
     /// Evaluate every row of a CSV file whose header names the inputs; prints a CSV of inputs and outputs.
-    #[arg(long, value_name = "INPUTS.csv")]
+    #[arg(long, value_name = "INPUTS.csv", conflicts_with_all = ["json", "trace"])]
     csv: Option<PathBuf>,
     /// Print JSON: `{"outputs": {...}}`, plus `"trace"` with --trace.
     #[arg(long)]
@@ -66,7 +66,9 @@ fn inputs_from_sets(engine: &Engine, sets: &[String]) -> Result<Vec<f64>, String
         if value.is_nan() {
             return Err(format!("input `{name}` is NaN; give a number"));
         }
-        values[index] = Some(value);
+        if values[index].replace(value).is_some() {
+            return Err(format!("`{name}` is set more than once"));
+        }
     }
     let missing: Vec<&str> = names
         .iter()
@@ -150,7 +152,7 @@ fn describe(trace: &Trace) -> String {
         };
         let _ = writeln!(
             out,
-            "behaviour {}: {state} (strongest rule {} , threshold {})",
+            "behaviour {}: {state} (strongest rule {}, threshold {})",
             behaviour.name,
             format_value(behaviour.strongest),
             format_value(behaviour.threshold)

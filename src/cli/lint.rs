@@ -125,6 +125,10 @@ fn file_json(source: &SourceFile, diagnostics: &[Diagnostic]) -> serde_json::Val
                 "message": d.message,
                 "label": d.label,
                 "help": d.help,
+                "notes": d.notes.iter().map(|(span, text)| {
+                    let (line, column) = source.line_col(span.start);
+                    serde_json::json!({ "message": text, "line": line, "column": column })
+                }).collect::<Vec<_>>(),
                 "line": line,
                 "column": column,
                 "end_line": end_line,
@@ -132,7 +136,7 @@ fn file_json(source: &SourceFile, diagnostics: &[Diagnostic]) -> serde_json::Val
             })
         })
         .collect();
-    serde_json::json!({ "file": source.name, "diagnostics": items })
+    serde_json::json!({ "format_version": 1, "file": source.name, "diagnostics": items })
 }
 
 /// `bbfm explain CODE`: a lint's documentation.

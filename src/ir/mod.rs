@@ -216,14 +216,25 @@ pub enum TieBreak {
 }
 
 impl TieBreak {
+    pub const ALL: [TieBreak; 4] = [
+        TieBreak::Largest,
+        TieBreak::Smallest,
+        TieBreak::SmallestMagnitude,
+        TieBreak::Middle,
+    ];
+
+    /// The name the language uses.
+    pub fn name(self) -> &'static str {
+        match self {
+            TieBreak::Largest => "largest",
+            TieBreak::Smallest => "smallest",
+            TieBreak::SmallestMagnitude => "smallest_magnitude",
+            TieBreak::Middle => "middle",
+        }
+    }
+
     pub fn from_name(name: &str) -> Option<TieBreak> {
-        Some(match name {
-            "largest" => TieBreak::Largest,
-            "smallest" => TieBreak::Smallest,
-            "smallest_magnitude" => TieBreak::SmallestMagnitude,
-            "middle" => TieBreak::Middle,
-            _ => return None,
-        })
+        TieBreak::ALL.into_iter().find(|t| t.name() == name)
     }
 }
 

@@ -115,3 +115,13 @@ fn poisoned_terms_do_not_cascade() {
     let codes: Vec<_> = diagnostics.iter().map(|d| d.code).collect();
     assert_eq!(codes, vec!["E0107"], "{diagnostics:#?}");
 }
+
+#[test]
+fn tiebreak_names_agree_with_the_diagnostics_list() {
+    let names: Vec<&str> = TieBreak::ALL.iter().map(|t| t.name()).collect();
+    assert_eq!(names, crate::diagnostic::TIEBREAKS);
+    assert_eq!(
+        TieBreak::from_name("smallest_magnitude"),
+        Some(TieBreak::SmallestMagnitude)
+    );
+}

@@ -48,3 +48,22 @@ fn every_bbfm_command_in_readme_runs() {
     }
     assert!(ran >= 1);
 }
+
+#[test]
+fn the_error_sample_in_readme_is_what_bbfm_prints() {
+    let text = readme();
+    let start = text
+        .find("error[E0102]: unknown term `Lpo`")
+        .expect("the sample");
+    let sample = &text[start..start + text[start..].find("```").expect("closing fence")];
+    let out = Command::new(env!("CARGO_BIN_EXE_bbfm"))
+        .args(["check", "rules/paper/table1-3-as-printed.bbfm"])
+        .current_dir(root())
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(sample.trim_end()),
+        "README sample:\n{sample}\nbbfm printed:\n{stderr}"
+    );
+}
