@@ -7,7 +7,7 @@ pub const LINT: Lint = Lint {
     name: "controller-coverage-gap",
     default: Level::Warn,
     summary: "part of the input space where no behaviour is active",
-    doc: "What it does: samples every input any behaviour reads at each term's peak (the first point where it is maximal), at the midpoints between neighbouring peaks (near where neighbouring terms cross) and at both ends of the universe, and at each point of the product checks that at least one behaviour is active (its strongest rule fires at or above its threshold, and above epsilon 0.01). Uncovered points are grouped by dominant terms as in `coverage-gap`.
+    doc: "What it does: samples every input any behaviour reads at each term's peak (the first point where it is maximal), at the midpoints between neighbouring peaks, on both sides of every point of the fine grid where the dominant term changes (where neighbouring terms cross, the weakest places of a partition) and at both ends of the universe, and at each point of the product checks that at least one behaviour is active (its strongest rule fires at or above its threshold, and above epsilon 0.01). Uncovered points are grouped by dominant terms as in `coverage-gap`.
 
 Why is this bad? Where no behaviour is active, every output set is ignored and the command is the tie-break over the whole domain (e.g. full speed, straight on): the controller has no idea what to do there. Behaviours declared `partial` are allowed gaps of their own, but the controller as a whole must cover the space.
 
@@ -31,6 +31,12 @@ fn landmark_samples(context: &Context) -> Vec<Sampled> {
             let mut points = vec![variable.min, variable.max];
             points.extend(&peaks);
             points.extend(peaks.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            // Where the dominant term changes: the weakest points between two terms.
+            for k in 1..fine.points.len() {
+                if fine.dominant(k) != fine.dominant(k - 1) {
+                    points.extend([fine.points[k - 1], fine.points[k]]);
+                }
+            }
             points.sort_by(f64::total_cmp);
             points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
             Sampled::at(variable, points)
