@@ -170,7 +170,8 @@ pub fn table(summaries: &[Summary]) -> String {
     out
 }
 
-/// Per scenario a CSV trace of its first run; and summary.md.
+/// Per scenario: an SVG of every run's path, an SVG of u(t) and omega(t) and a
+/// CSV trace of its first run; and summary.md across scenarios.
 pub fn write_out(
     dir: &Path,
     scenarios: &[Scenario],
@@ -207,6 +208,23 @@ pub fn write_out(
             );
         }
         std::fs::write(dir.join(format!("{stem}-seed{seed}-trace.csv")), csv)?;
+        let all: Vec<&Run> = runs.iter().map(|(_, r)| r).collect();
+        let plots = [
+            (
+                format!("{stem}-paths.svg"),
+                crate::sim::plot::paths_svg(scenario, &all),
+            ),
+            (
+                format!("{stem}-seed{seed}-velocities.svg"),
+                crate::sim::plot::velocities_svg(&scenario.name, first),
+            ),
+        ];
+        for (file, svg) in plots {
+            match svg {
+                Ok(svg) => std::fs::write(dir.join(file), svg)?,
+                Err(error) => errln!("warning: could not draw {file}: {error}"),
+            }
+        }
     }
     std::fs::write(
         dir.join("summary.md"),

@@ -7,6 +7,7 @@
 
 pub mod geometry;
 pub mod map;
+pub mod plot;
 
 pub mod robot;
 pub mod run;
