@@ -3,8 +3,9 @@
 //!
 //! The fine grid (per variable, `FINE_INTERVALS` equal steps plus every
 //! term's landmarks) serves lints about single variables; the coarse grid
-//! (`COARSE_INTERVALS` equal steps plus landmarks) is the one whose product
-//! the coverage lints walk. Landmarks are the points where a term changes
+//! (`COARSE_INTERVALS` equal steps plus landmarks plus both sides of every
+//! point of the fine grid where the dominant term changes) is the one whose
+//! product the coverage lints walk. Landmarks are the points where a term changes
 //! character: a Gaussian's centre and centre +- 1 and 2 sigma, a sigmoid's
 //! inflection and inflection +- 2/|slope|, the corners of triangles and
 //! trapezoids, both ends and the middle of S and Z shapes, a singleton's point.
@@ -67,6 +68,15 @@ impl Sampled {
         points.sort_by(f64::total_cmp);
         points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
         Sampled::at(variable, points)
+    }
+
+    /// The points where the dominant term changes, on both sides: where
+    /// neighbouring terms cross, the weakest places of a partition.
+    pub fn crossings(&self) -> Vec<f64> {
+        (1..self.points.len())
+            .filter(|&k| self.dominant(k) != self.dominant(k - 1))
+            .flat_map(|k| [self.points[k - 1], self.points[k]])
+            .collect()
     }
 
     /// A variable sampled at the given points.
@@ -193,7 +203,14 @@ impl<'a> Context<'a> {
             coarse_inputs: controller
                 .inputs
                 .iter()
-                .map(|v| Sampled::new(v, COARSE_INTERVALS))
+                .map(|v| {
+                    // The coarse grid also samples where terms cross, found on the fine grid.
+                    let mut points = Sampled::new(v, COARSE_INTERVALS).points;
+                    points.extend(Sampled::new(v, FINE_INTERVALS).crossings());
+                    points.sort_by(f64::total_cmp);
+                    points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+                    Sampled::at(v, points)
+                })
                 .collect(),
         }
     }

@@ -31,12 +31,7 @@ fn landmark_samples(context: &Context) -> Vec<Sampled> {
             let mut points = vec![variable.min, variable.max];
             points.extend(&peaks);
             points.extend(peaks.windows(2).map(|w| 0.5 * (w[0] + w[1])));
-            // Where the dominant term changes: the weakest points between two terms.
-            for k in 1..fine.points.len() {
-                if fine.dominant(k) != fine.dominant(k - 1) {
-                    points.extend([fine.points[k - 1], fine.points[k]]);
-                }
-            }
+            points.extend(fine.crossings());
             points.sort_by(f64::total_cmp);
             points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
             Sampled::at(variable, points)

@@ -255,3 +255,30 @@ fusion lexicographic { priority b  tiebreak u largest }
         0
     );
 }
+
+#[test]
+fn a_gap_between_two_narrow_terms_is_found() {
+    let text =
+        "input x in [0, 10] { A = gaussian(0, 0.1)  B = gaussian(1, 0.1)  C = sshape(1, 10) }
+output u in [0, 1] step 0.1 { S = triangle(0, 0, 1) }
+behaviour b { table (x) => (u) {
+ A => S
+ B => S
+ C => S
+ } }
+fusion lexicographic { priority b  tiebreak u largest }
+";
+    let file = bbfm::source::SourceFile::new("g", text);
+    let analysis = bbfm::frontend::analyse(&file);
+    let tables = bbfm::frontend::compile_for_lint(&analysis).expect("compiles");
+    let found = bbfm::lint::lint(&analysis.controller, &tables, &only("L005"));
+    assert_eq!(found.len(), 1, "{found:#?}");
+    assert!(
+        found[0].label.contains("x = 0.5")
+            || found[0].label.contains("x = 0.4")
+            || found[0].label.contains("x = 0.3")
+            || found[0].label.contains("x = 0.6"),
+        "{}",
+        found[0].label
+    );
+}
