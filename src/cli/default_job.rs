@@ -5,11 +5,10 @@
 //! The controller and the worlds are files: nothing of them is in this code.
 
 use super::files::load;
-use super::sim::{load_scenario, run_all, table, write_out};
+use super::sim::{load_scenario, run_all, summaries, table, write_out};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
 use crate::sim::run::Binding;
-use crate::sim::summary::summarise;
 use std::path::{Path, PathBuf};
 
 pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
@@ -55,16 +54,7 @@ pub fn run() -> u8 {
         }
     }
     let results = run_all(&scenarios, &engine, &binding, None, None);
-    let summaries: Vec<_> = scenarios
-        .iter()
-        .zip(&results)
-        .map(|(s, runs)| {
-            summarise(
-                &s.name,
-                &runs.iter().map(|(_, r)| r.clone()).collect::<Vec<_>>(),
-            )
-        })
-        .collect();
+    let summaries = summaries(&scenarios, &results);
     if let Err(error) = write_out(Path::new(DEFAULT_REPORT), &scenarios, &results, &summaries) {
         errln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
         return USAGE;

@@ -96,16 +96,7 @@ pub fn run_cli(args: &SimArgs) -> u8 {
         return USAGE;
     }
     let results = run_all(&scenarios, &engine, &binding, args.runs, args.seed);
-    let summaries: Vec<Summary> = scenarios
-        .iter()
-        .zip(&results)
-        .map(|(s, runs)| {
-            summarise(
-                &s.name,
-                &runs.iter().map(|(_, r)| r.clone()).collect::<Vec<_>>(),
-            )
-        })
-        .collect();
+    let summaries = summaries(&scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, &scenarios, &results, &summaries)
     {
@@ -143,6 +134,20 @@ fn json(scenarios: &[Scenario], results: &[Vec<(u64, Run)>], summaries: &[Summar
         .collect();
     serde_json::to_string_pretty(&serde_json::json!({ "runs": runs, "summary": summaries }))
         .unwrap_or_default()
+}
+
+/// One summary per scenario.
+pub fn summaries(scenarios: &[Scenario], results: &[Vec<(u64, Run)>]) -> Vec<Summary> {
+    scenarios
+        .iter()
+        .zip(results)
+        .map(|(s, runs)| {
+            summarise(
+                &s.name,
+                &runs.iter().map(|(_, r)| r.clone()).collect::<Vec<_>>(),
+            )
+        })
+        .collect()
 }
 
 /// The summary as a Markdown table, the paper's indices first.

@@ -215,6 +215,15 @@ impl<'a> Context<'a> {
         }
     }
 
+    /// Every variable, inputs then outputs, with its fine samples.
+    pub fn sampled_variables(&self) -> impl Iterator<Item = (&'a Variable, &Sampled)> {
+        let c = self.controller;
+        c.inputs
+            .iter()
+            .zip(&self.fine_inputs)
+            .chain(c.outputs.iter().zip(&self.fine_outputs))
+    }
+
     /// A rule's name for messages: `rule 11 of `obstacle_avoidance``.
     pub fn rule_name(&self, behaviour: usize, rule: usize) -> String {
         format!(

@@ -28,14 +28,8 @@ fn peak(shape: &Shape) -> Option<(f64, f64)> {
 }
 
 fn check(context: &Context) -> Vec<Finding> {
-    let c = context.controller;
     let mut findings = Vec::new();
-    let variables = c
-        .inputs
-        .iter()
-        .zip(&context.fine_inputs)
-        .chain(c.outputs.iter().zip(&context.fine_outputs));
-    for (variable, samples) in variables {
+    for (variable, samples) in context.sampled_variables() {
         for (t, term) in variable.terms.iter().enumerate() {
             let outside = peak(&term.shape).filter(|(a, b)| *b < variable.min || *a > variable.max);
             let (top, at) = samples.peak(t);

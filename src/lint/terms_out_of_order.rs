@@ -16,14 +16,8 @@ Example:
 };
 
 fn check(context: &Context) -> Vec<Finding> {
-    let c = context.controller;
     let mut findings = Vec::new();
-    let variables = c
-        .inputs
-        .iter()
-        .zip(&context.fine_inputs)
-        .chain(c.outputs.iter().zip(&context.fine_outputs));
-    for (variable, samples) in variables {
+    for (variable, samples) in context.sampled_variables() {
         let positions: Vec<f64> = (0..variable.terms.len())
             .map(|t| samples.position(t))
             .collect();
