@@ -46,7 +46,7 @@ fn check(context: &Context) -> Vec<Finding> {
                 )
                 .note(first.span, format!("rule {}", first.label))
                 .help("keep one of the two, or make their conditions differ")
-                .about(b, Some(pair.later)),
+                .about_pair(b, pair.later, pair.earlier),
             );
         }
     }

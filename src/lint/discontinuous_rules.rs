@@ -60,7 +60,7 @@ fn check(context: &Context) -> Vec<Finding> {
                     )
                     .note(r1.span, format!("rule {}", r1.label))
                     .help("if the jump is not deliberate, conclude a term in between")
-                    .about(b, Some(later)),
+                    .about_pair(b, later, earlier),
                 );
             }
         }

@@ -43,7 +43,7 @@ fn check(context: &Context) -> Vec<Finding> {
                     "remove rule {}, or change it into the rule that was meant",
                     second.label
                 ))
-                .about(b, Some(pair.later)),
+                .about_pair(b, pair.later, pair.earlier),
             );
         }
     }

@@ -70,6 +70,9 @@ pub struct Finding {
     /// The behaviour (and rule) it is about, for `allow` attributes.
     pub behaviour: Option<usize>,
     pub rule: Option<usize>,
+    /// The other rule of a pair (a conflict, a shadowing): an `@allow` on
+    /// either rule silences the finding.
+    pub partner: Option<usize>,
 }
 
 impl Finding {
@@ -82,6 +85,7 @@ impl Finding {
             notes: Vec::new(),
             behaviour: None,
             rule: None,
+            partner: None,
         }
     }
 
@@ -98,6 +102,14 @@ impl Finding {
     pub fn about(mut self, behaviour: usize, rule: Option<usize>) -> Self {
         self.behaviour = Some(behaviour);
         self.rule = rule;
+        self
+    }
+
+    /// About two rules of one behaviour; allowing the lint on either silences it.
+    pub fn about_pair(mut self, behaviour: usize, rule: usize, partner: usize) -> Self {
+        self.behaviour = Some(behaviour);
+        self.rule = Some(rule);
+        self.partner = Some(partner);
         self
     }
 }
@@ -177,7 +189,10 @@ pub fn lint(controller: &Controller, tables: &Tables, options: &Options) -> Vec<
         }
         for finding in (lint.check)(&context) {
             if let Some(b) = finding.behaviour
-                && context.allowed(lint, b, finding.rule)
+                && (context.allowed(lint, b, finding.rule)
+                    || finding
+                        .partner
+                        .is_some_and(|p| context.allowed(lint, b, Some(p))))
             {
                 continue;
             }

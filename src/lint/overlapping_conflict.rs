@@ -79,7 +79,7 @@ fn check(context: &Context) -> Vec<Finding> {
                     )
                     .note(r1.span, format!("rule {}", r1.label))
                     .help("make the conditions overlap less (narrower terms), or the conclusions agree more")
-                    .about(b, Some(later)),
+                    .about_pair(b, later, earlier),
                 );
             }
         }

@@ -62,7 +62,7 @@ fn check(context: &Context) -> Vec<Finding> {
                     "give rule {} a term where rule {} is specific, or drop one of them",
                     g.label, s.label
                 ))
-                .about(b, Some(specific)),
+                .about_pair(b, specific, general),
             );
         }
     }

@@ -235,6 +235,14 @@ fusion lexicographic { priority b  tiebreak u largest }
         0
     );
     assert_eq!(run(&base.replace("ATTR", "@allow(L002)\n    ")), 0);
+    // An allow on the other rule of the pair counts too.
+    assert_eq!(
+        run(&base.replace("ATTR", "").replace(
+            "    1: A => S",
+            "    @allow(conflicting-rules)\n    1: A => S"
+        )),
+        0
+    );
     assert_eq!(
         run(&base
             .replace("ATTR", "")
