@@ -91,8 +91,8 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     if code != OK {
         return code;
     }
-    if args.runs == Some(0) {
-        errln!("error: --runs must be at least 1");
+    if args.runs.is_some_and(|r| r == 0 || r > 100_000) {
+        errln!("error: --runs must be between 1 and 100,000");
         return USAGE;
     }
     let results = run_all(&scenarios, &engine, &binding, args.runs, args.seed);

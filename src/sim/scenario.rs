@@ -263,6 +263,27 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "check the settings",
         ));
     }
+    // Bounds that keep one command finite: a run, a sonar reading, a batch.
+    if parsed.control_period_s > 0.0 && parsed.time_limit_s / parsed.control_period_s > 10_000_000.0
+    {
+        errors.push(invalid(
+            Span::new(0, 0),
+            "a run would take more than 10,000,000 control steps",
+            "time_limit_s / control_period_s",
+            "shorten time_limit_s or lengthen control_period_s",
+        ));
+    }
+    if parsed.runs > 100_000
+        || parsed.sonar.rays_per_cone > 1_000
+        || parsed.sonar.angles_deg.len() > 64
+    {
+        errors.push(invalid(
+            Span::new(0, 0),
+            "runs <= 100,000, rays_per_cone <= 1,000 and at most 64 sonars",
+            "settings",
+            "lower runs, [sonar] rays_per_cone or the number of angles",
+        ));
+    }
     if parsed.sonar.angles_deg.is_empty() || parsed.sonar.range_m <= 0.0 {
         errors.push(invalid(
             Span::new(0, 0),

@@ -68,6 +68,15 @@ impl Grid {
             if t_col.min(t_row) > limit {
                 return None;
             }
+            // Outside the grid and moving away from it: nothing more to meet.
+            let (w, h) = (self.width as i64, self.height as i64);
+            if (col < 0 && step_col < 0)
+                || (col >= w && step_col > 0)
+                || (row < 0 && step_row < 0)
+                || (row >= h && step_row > 0)
+            {
+                return None;
+            }
             let t = if t_col < t_row {
                 col += step_col;
                 let t = t_col;
