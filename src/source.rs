@@ -17,16 +17,6 @@ impl Span {
         Span { start, end }
     }
 
-    /// The smallest span covering both.
-    pub fn to(self, other: Span) -> Span {
-        Span::new(self.start.min(other.start), self.end.max(other.end))
-    }
-
-    /// This span moved by `offset` bytes, for pieces re-parsed out of context.
-    pub fn shifted(self, offset: usize) -> Span {
-        Span::new(self.start + offset, self.end + offset)
-    }
-
     pub fn range(self) -> std::ops::Range<usize> {
         self.start..self.end
     }

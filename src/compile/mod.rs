@@ -247,15 +247,3 @@ impl Node {
         }
     }
 }
-
-impl Tables {
-    /// Bytes held by the lookup tables (grids, samples, terms), for size reports.
-    pub fn table_bytes(&self) -> usize {
-        let floats: usize = self
-            .outputs
-            .iter()
-            .map(|o| o.grid.len() + o.samples.iter().map(Vec::len).sum::<usize>())
-            .sum();
-        floats * std::mem::size_of::<f64>() + self.input_terms.len() * std::mem::size_of::<Shape>()
-    }
-}

@@ -6,7 +6,7 @@
 //! true pose. Each control period is driven in sub-steps no longer than a
 //! quarter of the body radius, so no wall is tunnelled through at full speed.
 
-use super::geometry::{Point, wrap};
+use super::geometry::wrap;
 use super::robot::Pose;
 use super::scenario::Scenario;
 use crate::engine::Engine;
@@ -261,9 +261,4 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
             .collect(),
         steps,
     }
-}
-
-/// The position where a run ended.
-pub fn end_point(run: &Run) -> Option<Point> {
-    run.steps.last().map(|s| Point::new(s.x, s.y))
 }
