@@ -8,7 +8,7 @@ fn engine(text: &str) -> (crate::ir::Controller, Engine) {
         .unwrap_or_else(|d| {
             panic!(
                 "{}",
-                crate::diagnostic::render(&SourceFile::new("test", text), &d)
+                crate::render::render(&SourceFile::new("test", text), &d)
             )
         });
     (controller, Engine::new(tables))

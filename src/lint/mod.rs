@@ -152,7 +152,8 @@ pub fn find(code_or_name: &str) -> Option<&'static Lint> {
         .find(|l| l.code.eq_ignore_ascii_case(code_or_name) || l.name == code_or_name)
 }
 
-/// Levels from the command line, applied in order over the defaults.
+/// Levels from the command line over the defaults; for one lint the last
+/// override wins (`bbfm lint` adds `--allow`, then `--warn`, then `--deny`).
 #[derive(Debug, Clone, Default)]
 pub struct Options {
     pub overrides: Vec<(&'static str, Level)>,

@@ -22,7 +22,7 @@ pub const MAX_NESTING: usize = 64;
 
 /// Parses a whole file.
 pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
-    if let Some(too_deep) = nesting_error(text) {
+    if let Some(too_deep) = nesting_error(text).or_else(|| not_chain_error(text)) {
         return (File::default(), vec![too_deep]);
     }
     let mut builder = build::Builder::new(text);
@@ -56,12 +56,10 @@ fn reparse(rule: Rule, file: &str, piece: &str, offset: usize) -> Diagnostic {
     }
 }
 
-/// The first bracket (or `not`) nested deeper than `MAX_NESTING`, ignoring
-/// comments. Depth starts again at every line that begins with an item
+/// The first bracket nested deeper than `MAX_NESTING`, ignoring comments. Depth starts again at every line that begins with an item
 /// keyword, so unclosed brackets in many broken items do not add up.
 fn nesting_error(text: &str) -> Option<Diagnostic> {
     let mut depth = 0usize;
-    let mut nots = 0usize;
     let mut in_comment = false;
     let mut line_start = true;
     for (i, c) in text.char_indices() {
@@ -82,25 +80,6 @@ fn nesting_error(text: &str) -> Option<Diagnostic> {
             }
         }
         line_start = c == '\n';
-        // `not not not ...` nests as deeply as brackets do.
-        if !in_comment && c == 'n' && text[i..].starts_with("not") {
-            let before = text[..i].chars().next_back();
-            let after = text[i + 3..].chars().next();
-            let word = |ch: Option<char>| ch.is_some_and(|ch| ch.is_alphanumeric() || ch == '_');
-            if !word(before) && !word(after) {
-                nots += 1;
-                if nots > MAX_NESTING {
-                    return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(i, i + 3)));
-                }
-            }
-        } else if !in_comment
-            && !c.is_whitespace()
-            && c != '('
-            && !text[..i].ends_with("no")
-            && !text[..i].ends_with('n')
-        {
-            nots = 0;
-        }
         match c {
             '\n' => in_comment = false,
             '#' => in_comment = true,
@@ -114,6 +93,38 @@ fn nesting_error(text: &str) -> Option<Diagnostic> {
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
             _ => {}
         }
+    }
+    None
+}
+
+/// The first `not` of a chain longer than `MAX_NESTING` (`not not ... x is A`
+/// nests as deeply as brackets do), ignoring comments. Only another word ends
+/// a chain; brackets and spaces do not.
+fn not_chain_error(text: &str) -> Option<Diagnostic> {
+    let mut chain = 0usize;
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let code = line.split('#').next().unwrap_or("");
+        let mut word_start = None;
+        for (i, c) in code.char_indices().chain([(code.len(), ' ')]) {
+            if c.is_alphanumeric() || c == '_' {
+                word_start.get_or_insert(i);
+                continue;
+            }
+            let Some(start) = word_start.take() else {
+                continue;
+            };
+            if &code[start..i] != "not" {
+                chain = 0;
+                continue;
+            }
+            chain += 1;
+            if chain > MAX_NESTING {
+                let at = offset + start;
+                return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(at, at + 3)));
+            }
+        }
+        offset += line.len();
     }
     None
 }

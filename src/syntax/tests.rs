@@ -93,3 +93,20 @@ fn empty_and_comment_only_files_parse() {
     assert!(ok("").items.is_empty());
     assert!(ok("# nothing\n\n   # here\n").items.is_empty());
 }
+
+#[test]
+fn long_not_chains_are_refused_but_ordinary_nots_are_not() {
+    let chain = format!(
+        "behaviour b {{ rule r: if {}x is A then u is S }}",
+        "not (".repeat(100)
+    );
+    let (_, diagnostics) = parse(&chain);
+    assert_eq!(diagnostics[0].code, "E0003");
+    // Many `not`s separated by other words are no chain.
+    let many = "behaviour b { rule r: if not x is A and not y is B then u is S }\n".repeat(200);
+    let (_, diagnostics) = parse(&many);
+    assert!(
+        diagnostics.iter().all(|d| d.code != "E0003"),
+        "{diagnostics:#?}"
+    );
+}

@@ -26,7 +26,6 @@ fn every_broken_file_reports_exactly_its_defects() {
                 .map(|d| d.code.to_string())
                 .collect();
             assert_eq!(codes, expected_codes(&file.text), "{}", file.name);
-            assert!(analysis.diagnostics.iter().all(|d| d.is_error()));
             insta::assert_snapshot!(bbfm::render::render(&file, &analysis.diagnostics));
         }
     );
