@@ -55,13 +55,19 @@ pub fn run() -> u8 {
     }
     let results = run_all(&scenarios, &engine, &binding, None, None);
     let summaries = summaries(&scenarios, &results);
-    if let Err(error) = write_out(Path::new(DEFAULT_REPORT), &scenarios, &results, &summaries) {
+    if let Err(error) = write_out(
+        Path::new(DEFAULT_REPORT),
+        &scenarios,
+        &results,
+        &summaries,
+        false,
+    ) {
         errln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
         return USAGE;
     }
     let total: usize = results.iter().map(Vec::len).sum();
     outln!(
-        "{total} runs of {} scenarios; report written to {DEFAULT_REPORT}/ (summary.md, per-step traces)\n",
+        "{total} runs of {} scenarios; report written to {DEFAULT_REPORT}/ (report.md, summary.md, plots, per-step traces)\n",
         scenarios.len()
     );
     out!("{}", table(&summaries));

@@ -60,7 +60,7 @@ pub const USAGE: u8 = 2;
     about = "Behaviour-based fuzzy navigation: rule language, compiler and engine"
 )]
 #[command(
-    after_help = "With no command, bbfm checks rules/bbfm.bbfm and evaluates it on examples/situations.csv."
+    after_help = "With no command, bbfm checks rules/bbfm.bbfm, runs it on every scenarios/*.toml (each with its runs, the paper's 15) and writes report/."
 )]
 pub struct Cli {
     #[command(subcommand)]

@@ -97,6 +97,8 @@ pub struct Step {
     pub rho: f64,
     pub alpha: f64,
     pub clearance: f64,
+    /// Bit k set when the k-th behaviour in priority order narrowed a set.
+    pub narrowed: u64,
 }
 
 /// What one run did.
@@ -179,9 +181,11 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
             Ok(decision) => (decision[binding.u], decision[binding.omega]),
             Err(_) => (0.0, 0.0), // inputs are never NaN here; stop rather than guess
         };
+        let mut narrowed_now = 0u64;
         for (k, count) in narrowed.iter_mut().enumerate() {
             if engine.narrowed_any(k) {
                 *count += 1;
+                narrowed_now |= 1u64.checked_shl(k as u32).unwrap_or(0);
             }
         }
         command = robot.feasible(asked, command, dt);
@@ -199,6 +203,7 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
             rho,
             alpha,
             clearance,
+            narrowed: narrowed_now,
         });
         // Drive the period in short sub-steps, checking for contact after each.
         let substeps = ((u * dt) / (robot.body_radius_m / 4.0)).ceil().max(1.0) as usize;

@@ -9,3 +9,5 @@ mod properties;
 mod readme;
 mod rules;
 mod sim;
+mod sim_cli;
+mod sim_map;

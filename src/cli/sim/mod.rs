@@ -1,0 +1,168 @@
+//! `bbfm sim SCENARIO... --controller RULES [--runs N] [--seed S] [--json]
+//! [--out DIR] [--trace] [--watch]`.
+
+mod report;
+mod watch;
+
+pub use report::{json, summaries, table, write_out};
+
+use super::files::{load, read_source, report as report_diagnostics};
+use super::{INPUT_ERRORS, OK, USAGE};
+use crate::engine::Engine;
+use crate::sim::run::{Binding, Run, run};
+use crate::sim::scenario::{self, Scenario};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// The most runs one command may ask for per scenario.
+pub const MAX_RUNS: usize = 100_000;
+
+#[derive(clap::Args, Debug)]
+pub struct SimArgs {
+    /// Scenario files (TOML).
+    #[arg(required = true)]
+    pub scenarios: Vec<PathBuf>,
+    /// The rule file that drives the robot.
+    #[arg(long, default_value = super::default_job::DEFAULT_RULES)]
+    pub controller: PathBuf,
+    /// Runs per scenario (default: the scenario's `runs`).
+    #[arg(long)]
+    pub runs: Option<usize>,
+    /// Base seed: run k uses seed + k (default: the scenario's `seed`).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Print every run and the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write per-scenario plots (SVG and PNG), traces (CSV), report.md and summary.md here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Per-step CSV trace of every run (to --out, else to stdout), not only the first.
+    #[arg(long)]
+    pub trace: bool,
+    /// Re-read the rule file and the scenarios whenever they change and run again (Ctrl-C stops).
+    #[arg(long)]
+    pub watch: bool,
+}
+
+/// Reads a scenario file and the maps it names; reports errors and returns the exit code.
+pub fn load_scenario(path: &Path) -> Result<Scenario, u8> {
+    let source = read_source(path)?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let read = |p: &Path| std::fs::read(p).map_err(|e| e.to_string());
+    scenario::load(&source, folder, &read).map_err(|failure| {
+        report_diagnostics(&failure.file, &failure.diagnostics);
+        INPUT_ERRORS
+    })
+}
+
+/// Every scenario file, or the worst exit code after reporting every failure.
+pub fn load_scenarios(paths: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
+    let mut scenarios = Vec::new();
+    let mut code = OK;
+    for path in paths {
+        match load_scenario(path) {
+            Ok(s) => scenarios.push(s),
+            Err(c) => code = code.max(c),
+        }
+    }
+    if code == OK { Ok(scenarios) } else { Err(code) }
+}
+
+/// The engine and its binding to the simulator's signals, from a rule file.
+pub fn load_controller(path: &Path) -> Result<(Engine, Binding), u8> {
+    let (_, _, tables) = load(path)?;
+    let engine = Engine::new(tables);
+    match Binding::new(&engine) {
+        Ok(binding) => Ok((engine, binding)),
+        Err(message) => {
+            errln!("error: {}: {message}", path.display());
+            Err(INPUT_ERRORS)
+        }
+    }
+}
+
+/// Every run of every scenario, in parallel across runs, with a progress bar
+/// on a terminal. Each run's result depends only on its scenario and seed, so
+/// the results are the same whatever the number of threads.
+pub fn run_all(
+    scenarios: &[Scenario],
+    engine: &Engine,
+    binding: &Binding,
+    runs: Option<usize>,
+    seed: Option<u64>,
+) -> Vec<Vec<(u64, Run)>> {
+    let total: usize = scenarios.iter().map(|s| runs.unwrap_or(s.runs)).sum();
+    // indicatif draws nothing when stderr is not a terminal (pipes, CI, tests).
+    let progress = ProgressBar::new(total as u64).with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} ({msg})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let results = scenarios
+        .iter()
+        .map(|scenario| {
+            progress.set_message(scenario.name.clone());
+            let count = runs.unwrap_or(scenario.runs);
+            let base = seed.unwrap_or(scenario.seed);
+            (0..count as u64)
+                .into_par_iter()
+                .map_init(
+                    || engine.clone(),
+                    |engine, k| {
+                        let seed = base.wrapping_add(k);
+                        let result = run(scenario, engine, binding, seed);
+                        progress.inc(1);
+                        (seed, result)
+                    },
+                )
+                .collect()
+        })
+        .collect();
+    progress.finish_and_clear();
+    results
+}
+
+pub fn run_cli(args: &SimArgs) -> u8 {
+    if args.runs.is_some_and(|r| r == 0 || r > MAX_RUNS) {
+        errln!("error: --runs must be between 1 and 100,000");
+        return USAGE;
+    }
+    if args.watch {
+        return watch::run(args);
+    }
+    let (engine, binding) = match load_controller(&args.controller) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let scenarios = match load_scenarios(&args.scenarios) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    simulate_and_print(args, &scenarios, &engine, &binding)
+}
+
+/// Runs, writes `--out`, prints the table or the JSON; returns the exit code.
+fn simulate_and_print(
+    args: &SimArgs,
+    scenarios: &[Scenario],
+    engine: &Engine,
+    binding: &Binding,
+) -> u8 {
+    let results = run_all(scenarios, engine, binding, args.runs, args.seed);
+    let summaries = summaries(scenarios, &results);
+    if let Some(dir) = &args.out
+        && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)
+    {
+        errln!("error: cannot write `{}`: {error}", dir.display());
+        return USAGE;
+    }
+    if args.trace && args.out.is_none() {
+        out!("{}", report::traces_csv(scenarios, &results));
+    } else if args.json {
+        outln!("{}", json(scenarios, &results, &summaries));
+    } else {
+        out!("{}", table(&summaries));
+    }
+    OK
+}

@@ -1,0 +1,89 @@
+//! `bbfm sim --watch`: run, then re-read the rule file and the scenario files
+//! whenever one of them changes and run again. A file with errors prints its
+//! diagnostics and the last good controller (or scenario set) stays in use.
+//!
+//! It polls file contents instead of using inotify-style events: editors that
+//! save by writing a temporary file and renaming it, network and container
+//! file systems all look the same to a poll, and comparing contents (not
+//! modification times) ignores saves that change nothing. A poll is a few
+//! small reads every quarter second.
+
+use super::{SimArgs, load_controller, load_scenarios, simulate_and_print};
+use crate::engine::Engine;
+use crate::sim::run::Binding;
+use crate::sim::scenario::Scenario;
+use std::path::PathBuf;
+use std::time::Duration;
+
+const POLL: Duration = Duration::from_millis(250);
+/// After a change is seen, wait this long for the editor to finish writing.
+const SETTLE: Duration = Duration::from_millis(60);
+
+/// The contents of every watched file (`None`: unreadable just now).
+fn contents(files: &[PathBuf]) -> Vec<Option<Vec<u8>>> {
+    files.iter().map(|f| std::fs::read(f).ok()).collect()
+}
+
+/// Runs until interrupted; the exit code is never reached in normal use.
+pub fn run(args: &SimArgs) -> u8 {
+    let mut files = vec![args.controller.clone()];
+    files.extend(args.scenarios.iter().cloned());
+    let mut controller: Option<(Engine, Binding)> = None;
+    let mut scenarios: Option<Vec<Scenario>> = None;
+    let mut seen: Option<Vec<Option<Vec<u8>>>> = None;
+    let mut round = 0usize;
+    loop {
+        let mut now = contents(&files);
+        if seen.as_ref() == Some(&now) {
+            std::thread::sleep(POLL);
+            continue;
+        }
+        // Settle: read again until two reads agree, so a half-written file is not run.
+        loop {
+            std::thread::sleep(SETTLE);
+            let again = contents(&files);
+            if again == now {
+                break;
+            }
+            now = again;
+        }
+        let changed = |k: usize| seen.as_ref().is_none_or(|s| s[k] != now[k]);
+        round += 1;
+        if round > 1 {
+            errln!("\n[watch] change seen, reloading (round {round})");
+        }
+        // Run again only when something new loaded: a broken edit changes nothing.
+        let mut fresh = false;
+        if changed(0) {
+            match load_controller(&args.controller) {
+                Ok(loaded) => (controller, fresh) = (Some(loaded), true),
+                Err(_) if controller.is_some() => errln!(
+                    "[watch] {} has errors: keeping the last good controller",
+                    args.controller.display()
+                ),
+                Err(_) => errln!(
+                    "[watch] {} has errors: waiting for a good version",
+                    args.controller.display()
+                ),
+            }
+        }
+        if (1..files.len()).any(changed) {
+            match load_scenarios(&args.scenarios) {
+                Ok(loaded) => (scenarios, fresh) = (Some(loaded), true),
+                Err(_) if scenarios.is_some() => {
+                    errln!("[watch] a scenario has errors: keeping the last good scenarios")
+                }
+                Err(_) => errln!("[watch] a scenario has errors: waiting for a good version"),
+            }
+        }
+        seen = Some(now);
+        if let (true, Some((engine, binding)), Some(scenarios)) = (fresh, &controller, &scenarios) {
+            simulate_and_print(args, scenarios, engine, binding);
+        }
+        errln!(
+            "[watch] watching {} and {} scenario file(s) for changes (Ctrl-C stops)",
+            args.controller.display(),
+            args.scenarios.len()
+        );
+    }
+}
