@@ -8,7 +8,7 @@ use super::files::load;
 use super::sim::{load_scenario, run_all, summaries, table, write_out};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
-use crate::sim::run::Binding;
+use crate::sim::controller::FuzzyController;
 use std::path::{Path, PathBuf};
 
 pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
@@ -27,9 +27,8 @@ pub fn run() -> u8 {
         controller.behaviours.len(),
         rules
     );
-    let engine = Engine::new(tables);
-    let binding = match Binding::new(&engine) {
-        Ok(b) => b,
+    let controller = match FuzzyController::new(Engine::new(tables)) {
+        Ok(c) => c,
         Err(message) => {
             errln!("error: {}: {message}", source.name);
             return INPUT_ERRORS;
@@ -53,7 +52,7 @@ pub fn run() -> u8 {
             Err(code) => return code,
         }
     }
-    let results = run_all(&scenarios, &engine, &binding, None, None);
+    let results = run_all(&scenarios, &controller, None, None);
     let summaries = summaries(&scenarios, &results);
     if let Err(error) = write_out(
         Path::new(DEFAULT_REPORT),

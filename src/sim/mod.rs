@@ -5,6 +5,7 @@
 //! It knows the engine (to decide) and nothing of text or files: scenarios
 //! arrive as text plus a loader for the maps they name.
 
+pub mod controller;
 pub mod geometry;
 pub mod map;
 pub mod plot;

@@ -2,76 +2,19 @@
 //! something, runs out of time or stops making progress.
 //!
 //! The controller sees the pose from the (optionally noisy) wheel encoders,
-//! as the paper's robot does; collisions and the outcome are judged on the
-//! true pose. Each control period is driven in sub-steps no longer than a
+//! as the paper's robot does. A run is `reached` when that estimate is within
+//! the tolerance of the target, because that is where a real robot stops;
+//! the target error is the true distance, so it includes the odometry drift
+//! (as the real robot's 0.05-0.08 m of Table 6 do). Collisions, progress and
+//! every metric are judged on the true pose. Each control period is driven in sub-steps no longer than a
 //! quarter of the body radius, so no wall is tunnelled through at full speed.
 
+use super::controller::{Controller, Sensed};
 use super::geometry::wrap;
 use super::robot::Pose;
 use super::scenario::Scenario;
-use crate::engine::Engine;
 use crate::rng::Noise;
 use serde::Serialize;
-
-/// The signals the simulator offers a controller, by input name.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Signal {
-    Left,
-    Front,
-    Right,
-    Alpha,
-    Rho,
-    Progress,
-    Sensor(usize),
-}
-
-/// How a controller's inputs and outputs map onto the simulator's signals.
-#[derive(Debug, Clone)]
-pub struct Binding {
-    inputs: Vec<Signal>,
-    u: usize,
-    omega: usize,
-}
-
-/// The input names the simulator provides.
-pub const SIGNALS: &str = "d_l, d_f, d_r (sonar groups, eq. 4), alpha (eq. 2), rho (eq. 1), e_d (eq. 3), d_1 ... d_8 (single sensors)";
-
-impl Binding {
-    /// Binds the controller's inputs by name; outputs must be `u` and `omega`.
-    pub fn new(engine: &Engine) -> Result<Binding, String> {
-        let tables = engine.tables();
-        let inputs = tables
-            .inputs
-            .iter()
-            .map(|input| match input.name.as_str() {
-                "d_l" => Ok(Signal::Left),
-                "d_f" => Ok(Signal::Front),
-                "d_r" => Ok(Signal::Right),
-                "alpha" => Ok(Signal::Alpha),
-                "rho" => Ok(Signal::Rho),
-                "e_d" => Ok(Signal::Progress),
-                name => name
-                    .strip_prefix("d_")
-                    .and_then(|n| n.parse::<usize>().ok())
-                    .filter(|n| *n >= 1)
-                    .map(|n| Signal::Sensor(n - 1))
-                    .ok_or_else(|| format!("the simulator has no signal `{name}` for the controller's input; it provides {SIGNALS}")),
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let output = |name: &str| {
-            tables
-                .outputs
-                .iter()
-                .position(|o| o.name == name)
-                .ok_or_else(|| format!("the controller has no output `{name}`; the simulator drives the robot with outputs `u` (m/s) and `omega` (rad/s)"))
-        };
-        Ok(Binding {
-            inputs,
-            u: output("u")?,
-            omega: output("omega")?,
-        })
-    }
-}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -119,7 +62,7 @@ pub struct Run {
 }
 
 /// Runs `scenario` once with noise seed `seed`.
-pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u64) -> Run {
+pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> Run {
     let mut rng = Noise::new(seed);
     let robot = scenario.robot;
     let dt = scenario.control_period_s;
@@ -130,9 +73,8 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
     let rho_of = |pose: &Pose| (scenario.goal - pose.position).norm();
     let mut previous_rho = rho_of(&believed);
     let mut command = (0.0, 0.0);
-    let mut inputs = vec![0.0; binding.inputs.len()];
-    let priority = engine.tables().priority.clone();
-    let mut narrowed = vec![0usize; priority.len()];
+    let behaviours = controller.behaviours();
+    let mut narrowed = vec![0usize; behaviours.len()];
     let (mut distance, mut turned, mut u_sum) = (0.0, 0.0, 0.0);
     let mut min_clearance = f64::INFINITY;
     let (mut best_rho, mut best_at) = (rho_of(&truth), 0usize);
@@ -142,7 +84,7 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
     for step in 0..max_steps {
         let clearance = scenario.world.clearance(&truth.position, 10.0) - robot.body_radius_m;
         min_clearance = min_clearance.min(clearance);
-        if rho_of(&truth) <= scenario.tolerance_m {
+        if rho_of(&believed) <= scenario.tolerance_m {
             outcome = Outcome::Reached;
             break;
         }
@@ -162,32 +104,21 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
         let alpha = wrap(to_goal.y.atan2(to_goal.x) - believed.theta);
         let progress = if step == 0 { 0.0 } else { rho - previous_rho };
         previous_rho = rho;
-        for (value, signal) in inputs.iter_mut().zip(&binding.inputs) {
-            *value = match signal {
-                Signal::Left => readings.left,
-                Signal::Front => readings.front,
-                Signal::Right => readings.right,
-                Signal::Alpha => alpha,
-                Signal::Rho => rho,
-                Signal::Progress => progress,
-                Signal::Sensor(i) => readings
-                    .sensors
-                    .get(*i)
-                    .copied()
-                    .unwrap_or(scenario.sonar.range_m),
-            };
-        }
-        let asked = match engine.decide(&inputs) {
-            Ok(decision) => (decision[binding.u], decision[binding.omega]),
-            Err(_) => (0.0, 0.0), // inputs are never NaN here; stop rather than guess
-        };
-        let mut narrowed_now = 0u64;
-        for (k, count) in narrowed.iter_mut().enumerate() {
-            if engine.narrowed_any(k) {
+        let decision = controller.decide(&Sensed {
+            readings: &readings,
+            alpha,
+            rho,
+            e_d: progress,
+            sonar: &scenario.sonar,
+            robot: &robot,
+            control_period_s: dt,
+        });
+        for (k, count) in narrowed.iter_mut().enumerate().take(64) {
+            if decision.narrowed & (1 << k) != 0 {
                 *count += 1;
-                narrowed_now |= 1u64.checked_shl(k as u32).unwrap_or(0);
             }
         }
+        let asked = (decision.u, decision.omega);
         command = robot.feasible(asked, command, dt);
         let (u, omega) = command;
         steps.push(Step {
@@ -203,7 +134,7 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
             rho,
             alpha,
             clearance,
-            narrowed: narrowed_now,
+            narrowed: decision.narrowed,
         });
         // Drive the period in short sub-steps, checking for contact after each.
         let substeps = ((u * dt) / (robot.body_radius_m / 4.0)).ceil().max(1.0) as usize;
@@ -254,15 +185,10 @@ pub fn run(scenario: &Scenario, engine: &mut Engine, binding: &Binding, seed: u6
         target_error_m: rho_of(&truth),
         u_avg: u_sum / steps_f,
         min_clearance_m: min_clearance,
-        narrowed_share: priority
-            .iter()
+        narrowed_share: behaviours
+            .into_iter()
             .zip(&narrowed)
-            .map(|(&b, &n)| {
-                (
-                    engine.tables().behaviours[b].name.clone(),
-                    n as f64 / steps_f,
-                )
-            })
+            .map(|(name, &n)| (name, n as f64 / steps_f))
             .collect(),
         steps,
     }

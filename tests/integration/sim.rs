@@ -3,7 +3,8 @@
 
 use super::common::{build, files_with_extension, relative, root, source};
 use bbfm::engine::Engine;
-use bbfm::sim::run::{Binding, Outcome, run};
+use bbfm::sim::controller::FuzzyController;
+use bbfm::sim::run::{Outcome, run};
 use bbfm::sim::scenario::{Scenario, load};
 use std::path::Path;
 use std::process::Command;
@@ -32,10 +33,10 @@ fn scenario(text: &str) -> Scenario {
 
 #[test]
 fn driving_straight_matches_the_closed_form_metrics() {
-    let mut engine = straight(1.0);
-    let binding = Binding::new(&engine).expect("binds");
+    let engine = straight(1.0);
+    let mut engine = FuzzyController::new(engine).expect("binds");
     let s = scenario("start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\n");
-    let r = run(&s, &mut engine, &binding, 1);
+    let r = run(&s, &mut engine, 1);
     assert_eq!(r.outcome, Outcome::Reached);
     // 1 m/s for 5 m: reached within the 0.05 m tolerance after 49-50 periods of 0.1 s.
     assert!((r.time_s - 5.0).abs() <= 0.11, "{}", r.time_s);
@@ -47,12 +48,12 @@ fn driving_straight_matches_the_closed_form_metrics() {
 
 #[test]
 fn a_thin_wall_is_hit_at_full_speed_not_tunnelled() {
-    let mut engine = straight(1.3);
-    let binding = Binding::new(&engine).expect("binds");
+    let engine = straight(1.3);
+    let mut engine = FuzzyController::new(engine).expect("binds");
     let s = scenario(
         "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\n[[rectangle]]\nmin = [2.0, -1.0]\nmax = [2.01, 1.0]\n",
     );
-    let r = run(&s, &mut engine, &binding, 1);
+    let r = run(&s, &mut engine, 1);
     assert_eq!(r.outcome, Outcome::Collision);
     let last = r.steps.last().expect("steps");
     assert!(last.x < 2.0, "the robot passed the wall: {}", last.x);
@@ -60,22 +61,19 @@ fn a_thin_wall_is_hit_at_full_speed_not_tunnelled() {
 
 #[test]
 fn no_progress_ends_as_stuck_and_time_as_timeout() {
-    let mut engine = straight(0.0);
-    let binding = Binding::new(&engine).expect("binds");
+    let engine = straight(0.0);
+    let mut engine = FuzzyController::new(engine).expect("binds");
     let stuck = scenario(
         "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 5, y = 0 }\nstuck_time_s = 3\n",
     );
-    let r = run(&stuck, &mut engine, &binding, 1);
+    let r = run(&stuck, &mut engine, 1);
     assert_eq!(r.outcome, Outcome::Stuck);
     assert!((r.time_s - 3.0).abs() < 0.11);
     let timeout = scenario(
         "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 50, y = 0 }\ntime_limit_s = 2\n",
     );
-    let mut fast = straight(1.0);
-    assert_eq!(
-        run(&timeout, &mut fast, &binding, 1).outcome,
-        Outcome::Timeout
-    );
+    let mut fast = FuzzyController::new(straight(1.0)).expect("binds");
+    assert_eq!(run(&timeout, &mut fast, 1).outcome, Outcome::Timeout);
 }
 
 #[test]
@@ -85,7 +83,7 @@ fn a_controller_with_unknown_signals_is_refused() {
         "input lidar in [0, 1] { A = sshape(0, 1) }\noutput u in [0, 1] step 0.5 { S = singleton(0) }\noutput omega in [-1, 1] step 0.5 { Z = singleton(0) }\nbehaviour b { table (lidar) => (u, omega) {\n A => S Z\n } }\nfusion lexicographic { priority b  tiebreak u largest  tiebreak omega largest }",
     );
     let (_, tables) = bbfm::frontend::build(&file).expect("valid");
-    let error = Binding::new(&Engine::new(tables)).expect_err("no such signal");
+    let error = FuzzyController::new(Engine::new(tables)).expect_err("no such signal");
     assert!(
         error.contains("no signal `lidar`") && error.contains("d_l, d_f, d_r"),
         "{error}"
@@ -96,7 +94,7 @@ fn a_controller_with_unknown_signals_is_refused() {
 fn bundled_scenarios_metrics_for_fixed_seeds() {
     let (_, tables) = build("rules/bbfm.bbfm");
     let engine = Engine::new(tables);
-    let binding = Binding::new(&engine).expect("binds");
+    let engine = FuzzyController::new(engine).expect("binds");
     let mut text = String::new();
     for path in files_with_extension("scenarios", "toml") {
         let file = source(&relative(&path));
@@ -104,7 +102,7 @@ fn bundled_scenarios_metrics_for_fixed_seeds() {
         let s = load(&file, path.parent().expect("a folder"), &read)
             .unwrap_or_else(|f| panic!("{}", bbfm::render::render(&f.file, &f.diagnostics)));
         for seed in [1, 2] {
-            let r = run(&s, &mut engine.clone(), &binding, seed);
+            let r = run(&s, &mut engine.clone(), seed);
             text.push_str(&format!(
                 "{:<11} seed {seed}: {:<9} distance {:.2} m, time {:.1} s, smoothness {:.2} deg, target error {:.3} m, u avg {:.2}, min clearance {:.3} m\n",
                 s.name,

@@ -9,7 +9,8 @@ pub use report::{json, summaries, table, write_out};
 use super::files::{load, read_source, report as report_diagnostics};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
-use crate::sim::run::{Binding, Run, run};
+use crate::sim::controller::{Controller, FuzzyController};
+use crate::sim::run::{Run, run};
 use crate::sim::scenario::{self, Scenario};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -70,12 +71,11 @@ pub fn load_scenarios(paths: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
     if code == OK { Ok(scenarios) } else { Err(code) }
 }
 
-/// The engine and its binding to the simulator's signals, from a rule file.
-pub fn load_controller(path: &Path) -> Result<(Engine, Binding), u8> {
+/// A rule file's engine bound to the simulator's signals.
+pub fn load_controller(path: &Path) -> Result<FuzzyController, u8> {
     let (_, _, tables) = load(path)?;
-    let engine = Engine::new(tables);
-    match Binding::new(&engine) {
-        Ok(binding) => Ok((engine, binding)),
+    match FuzzyController::new(Engine::new(tables)) {
+        Ok(controller) => Ok(controller),
         Err(message) => {
             errln!("error: {}: {message}", path.display());
             Err(INPUT_ERRORS)
@@ -86,10 +86,9 @@ pub fn load_controller(path: &Path) -> Result<(Engine, Binding), u8> {
 /// Every run of every scenario, in parallel across runs, with a progress bar
 /// on a terminal. Each run's result depends only on its scenario and seed, so
 /// the results are the same whatever the number of threads.
-pub fn run_all(
+pub fn run_all<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
-    engine: &Engine,
-    binding: &Binding,
+    controller: &C,
     runs: Option<usize>,
     seed: Option<u64>,
 ) -> Vec<Vec<(u64, Run)>> {
@@ -108,10 +107,10 @@ pub fn run_all(
             (0..count as u64)
                 .into_par_iter()
                 .map_init(
-                    || engine.clone(),
-                    |engine, k| {
+                    || controller.clone(),
+                    |controller, k| {
                         let seed = base.wrapping_add(k);
-                        let result = run(scenario, engine, binding, seed);
+                        let result = run(scenario, controller, seed);
                         progress.inc(1);
                         (seed, result)
                     },
@@ -131,7 +130,7 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     if args.watch {
         return watch::run(args);
     }
-    let (engine, binding) = match load_controller(&args.controller) {
+    let controller = match load_controller(&args.controller) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
@@ -139,17 +138,16 @@ pub fn run_cli(args: &SimArgs) -> u8 {
         Ok(s) => s,
         Err(code) => return code,
     };
-    simulate_and_print(args, &scenarios, &engine, &binding)
+    simulate_and_print(args, &scenarios, &controller)
 }
 
 /// Runs, writes `--out`, prints the table or the JSON; returns the exit code.
-fn simulate_and_print(
+fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     args: &SimArgs,
     scenarios: &[Scenario],
-    engine: &Engine,
-    binding: &Binding,
+    controller: &C,
 ) -> u8 {
-    let results = run_all(scenarios, engine, binding, args.runs, args.seed);
+    let results = run_all(scenarios, controller, args.runs, args.seed);
     let summaries = summaries(scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)

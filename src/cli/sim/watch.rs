@@ -9,8 +9,7 @@
 //! small reads every quarter second.
 
 use super::{SimArgs, load_controller, load_scenarios, simulate_and_print};
-use crate::engine::Engine;
-use crate::sim::run::Binding;
+use crate::sim::controller::FuzzyController;
 use crate::sim::scenario::Scenario;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -28,7 +27,7 @@ fn contents(files: &[PathBuf]) -> Vec<Option<Vec<u8>>> {
 pub fn run(args: &SimArgs) -> u8 {
     let mut files = vec![args.controller.clone()];
     files.extend(args.scenarios.iter().cloned());
-    let mut controller: Option<(Engine, Binding)> = None;
+    let mut controller: Option<FuzzyController> = None;
     let mut scenarios: Option<Vec<Scenario>> = None;
     let mut seen: Option<Vec<Option<Vec<u8>>>> = None;
     let mut round = 0usize;
@@ -77,8 +76,8 @@ pub fn run(args: &SimArgs) -> u8 {
             }
         }
         seen = Some(now);
-        if let (true, Some((engine, binding)), Some(scenarios)) = (fresh, &controller, &scenarios) {
-            simulate_and_print(args, scenarios, engine, binding);
+        if let (true, Some(controller), Some(scenarios)) = (fresh, &controller, &scenarios) {
+            simulate_and_print(args, scenarios, controller);
         }
         errln!(
             "[watch] watching {} and {} scenario file(s) for changes (Ctrl-C stops)",
