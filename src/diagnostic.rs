@@ -184,6 +184,11 @@ pub enum Problem {
         message: String,
         help: String,
     },
+    /// `rules/controllers.toml`, the named controllers.
+    ControllersInvalid {
+        message: String,
+        help: String,
+    },
     TooLarge {
         what: String,
         limit: usize,
@@ -239,6 +244,7 @@ impl Problem {
             ScenarioSyntax { .. } => ("E0401", "scenario-syntax"),
             ScenarioInvalid { .. } => ("E0402", "scenario-invalid"),
             MapInvalid { .. } => ("E0403", "map-invalid"),
+            ControllersInvalid { .. } => ("E0404", "controllers-invalid"),
             TooLarge { .. } => ("E0209", "controller-too-large"),
         }
     }
@@ -535,6 +541,16 @@ impl Problem {
                 help,
             } => (message.clone(), label.clone(), Some(help.clone())),
             MapInvalid { message, help } => (message.clone(), "here".into(), Some(help.clone())),
+            ControllersInvalid { message, help } => (
+                message
+                    .lines()
+                    .next()
+                    .unwrap_or("malformed")
+                    .trim()
+                    .to_string(),
+                "here".into(),
+                Some(help.clone()),
+            ),
             TooLarge { what, limit } => (
                 format!("the controller has too many {what}: more than {limit}"),
                 "the limit is reached here".into(),

@@ -15,6 +15,22 @@ pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
 pub const DEFAULT_SCENARIOS: &str = "scenarios";
 pub const DEFAULT_REPORT: &str = "report";
 
+/// Every `scenarios/*.toml`, sorted.
+pub fn bundled_scenarios() -> Result<Vec<PathBuf>, u8> {
+    let mut paths: Vec<PathBuf> = match std::fs::read_dir(DEFAULT_SCENARIOS) {
+        Ok(entries) => entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect(),
+        Err(error) => {
+            errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
+            return Err(USAGE);
+        }
+    };
+    paths.sort();
+    Ok(paths)
+}
+
 pub fn run() -> u8 {
     let (source, controller, tables) = match load(Path::new(DEFAULT_RULES)) {
         Ok(loaded) => loaded,
@@ -34,17 +50,10 @@ pub fn run() -> u8 {
             return INPUT_ERRORS;
         }
     };
-    let mut paths: Vec<PathBuf> = match std::fs::read_dir(DEFAULT_SCENARIOS) {
-        Ok(entries) => entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-            .collect(),
-        Err(error) => {
-            errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
-            return USAGE;
-        }
+    let paths = match bundled_scenarios() {
+        Ok(paths) => paths,
+        Err(code) => return code,
     };
-    paths.sort();
     let mut scenarios = Vec::new();
     for path in &paths {
         match load_scenario(path) {

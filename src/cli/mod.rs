@@ -36,6 +36,8 @@ macro_rules! outln {
 }
 
 mod check;
+mod compare;
+mod controllers;
 mod default_job;
 mod dump;
 mod eval;
@@ -82,6 +84,8 @@ enum Command {
     Explain { code: String },
     /// Simulate the robot in scenario worlds with a controller.
     Sim(sim::SimArgs),
+    /// Run several controllers on the scenarios and compare with the paper's numbers.
+    Compare(compare::CompareArgs),
     /// Print the IR of a rule file as JSON.
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
@@ -109,6 +113,7 @@ pub fn main() -> ExitCode {
         Some(Command::Lint(args)) => lint::run(&args),
         Some(Command::Explain { code }) => lint::explain(&code),
         Some(Command::Sim(args)) => sim::run_cli(&args),
+        Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
     };

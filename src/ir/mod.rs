@@ -5,6 +5,7 @@
 //! evaluator, importers and exporters). It knows nothing of pest; `lower` builds
 //! it from the syntax tree. Spans are kept for diagnostics but not serialised.
 
+mod disable;
 mod lower;
 
 pub use lower::lower;

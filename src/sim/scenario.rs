@@ -49,6 +49,31 @@ struct File {
     robot: RobotParams,
     #[serde(default)]
     sonar: SonarParams,
+    #[serde(default)]
+    paper: std::collections::BTreeMap<String, PaperResult>,
+}
+
+/// What the paper reports for one controller in this world (`[paper.NAME]`),
+/// shown beside our results by `bbfm compare`. Every field is optional.
+#[derive(Debug, Clone, PartialEq, Deserialize, serde::Serialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct PaperResult {
+    /// Where in the paper, e.g. "Table 4".
+    pub source: Option<String>,
+    /// "reached" or "failed", when the paper says which.
+    pub outcome: Option<PaperOutcome>,
+    pub distance_m: Option<f64>,
+    pub time_s: Option<f64>,
+    pub smoothness_deg: Option<f64>,
+    pub target_error_m: Option<f64>,
+    pub u_avg: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PaperOutcome {
+    Reached,
+    Failed,
 }
 
 mod defaults {
@@ -137,6 +162,8 @@ pub struct Scenario {
     pub sonar: SonarParams,
     pub sonar_noise: SonarNoise,
     pub odometry_noise: f64,
+    /// The paper's own results here, by controller name.
+    pub paper: std::collections::BTreeMap<String, PaperResult>,
 }
 
 /// What went wrong, on which file (the scenario or a map it names).
@@ -313,6 +340,7 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
         sonar: parsed.sonar,
         sonar_noise: parsed.noise.sonar,
         odometry_noise: parsed.noise.odometry,
+        paper: parsed.paper,
     })
 }
 

@@ -6,10 +6,10 @@ mod watch;
 
 pub use report::{json, summaries, table, write_out};
 
-use super::files::{load, read_source, report as report_diagnostics};
+use super::controllers::{SimController, resolve};
+use super::files::{read_source, report as report_diagnostics};
 use super::{INPUT_ERRORS, OK, USAGE};
-use crate::engine::Engine;
-use crate::sim::controller::{Controller, FuzzyController};
+use crate::sim::controller::Controller;
 use crate::sim::run::{Run, run};
 use crate::sim::scenario::{self, Scenario};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -24,9 +24,10 @@ pub struct SimArgs {
     /// Scenario files (TOML).
     #[arg(required = true)]
     pub scenarios: Vec<PathBuf>,
-    /// The rule file that drives the robot.
+    /// What drives the robot: a rule file, or a name from rules/controllers.toml
+    /// (e.g. `bbfm-no-lm`) or a built-in baseline.
     #[arg(long, default_value = super::default_job::DEFAULT_RULES)]
-    pub controller: PathBuf,
+    pub controller: String,
     /// Runs per scenario (default: the scenario's `runs`).
     #[arg(long)]
     pub runs: Option<usize>,
@@ -71,16 +72,9 @@ pub fn load_scenarios(paths: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
     if code == OK { Ok(scenarios) } else { Err(code) }
 }
 
-/// A rule file's engine bound to the simulator's signals.
-pub fn load_controller(path: &Path) -> Result<FuzzyController, u8> {
-    let (_, _, tables) = load(path)?;
-    match FuzzyController::new(Engine::new(tables)) {
-        Ok(controller) => Ok(controller),
-        Err(message) => {
-            errln!("error: {}: {message}", path.display());
-            Err(INPUT_ERRORS)
-        }
-    }
+/// The controller `--controller` names.
+pub fn load_controller(spec: &str) -> Result<SimController, u8> {
+    resolve(spec).map(|r| r.controller)
 }
 
 /// Every run of every scenario, in parallel across runs, with a progress bar

@@ -162,10 +162,7 @@ pub fn write_out(
         let figures = [
             (
                 format!("{stem}-paths"),
-                plot::render(&Paths {
-                    scenario,
-                    runs: &all,
-                }),
+                plot::render(&Paths::of_runs(scenario, all.clone())),
             ),
             (
                 format!("{stem}-seed{first_seed}-velocities"),

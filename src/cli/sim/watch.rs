@@ -8,8 +8,8 @@
 //! modification times) ignores saves that change nothing. A poll is a few
 //! small reads every quarter second.
 
+use super::super::controllers::{SimController, resolve};
 use super::{SimArgs, load_controller, load_scenarios, simulate_and_print};
-use crate::sim::controller::FuzzyController;
 use crate::sim::scenario::Scenario;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -25,9 +25,21 @@ fn contents(files: &[PathBuf]) -> Vec<Option<Vec<u8>>> {
 
 /// Runs until interrupted; the exit code is never reached in normal use.
 pub fn run(args: &SimArgs) -> u8 {
-    let mut files = vec![args.controller.clone()];
+    // A named controller is watched through its rule file.
+    let rules = match resolve(&args.controller) {
+        Ok(resolved) => resolved.rules,
+        Err(_) => Some(PathBuf::from(&args.controller)),
+    };
+    let Some(rules) = rules else {
+        errln!(
+            "error: `{}` is built in: there is no rule file to watch",
+            args.controller
+        );
+        return super::super::USAGE;
+    };
+    let mut files = vec![rules.clone()];
     files.extend(args.scenarios.iter().cloned());
-    let mut controller: Option<FuzzyController> = None;
+    let mut controller: Option<SimController> = None;
     let mut scenarios: Option<Vec<Scenario>> = None;
     let mut seen: Option<Vec<Option<Vec<u8>>>> = None;
     let mut round = 0usize;
@@ -58,11 +70,11 @@ pub fn run(args: &SimArgs) -> u8 {
                 Ok(loaded) => (controller, fresh) = (Some(loaded), true),
                 Err(_) if controller.is_some() => errln!(
                     "[watch] {} has errors: keeping the last good controller",
-                    args.controller.display()
+                    rules.display()
                 ),
                 Err(_) => errln!(
                     "[watch] {} has errors: waiting for a good version",
-                    args.controller.display()
+                    rules.display()
                 ),
             }
         }
@@ -81,7 +93,7 @@ pub fn run(args: &SimArgs) -> u8 {
         }
         errln!(
             "[watch] watching {} and {} scenario file(s) for changes (Ctrl-C stops)",
-            args.controller.display(),
+            rules.display(),
             args.scenarios.len()
         );
     }

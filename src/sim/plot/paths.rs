@@ -17,19 +17,32 @@ const PAD: f64 = 0.3;
 /// into blocks that are occupied when any of their cells is.
 const MAX_BLOCKS: usize = 400;
 
+/// One scenario's paths: every run in its own colour, or, with several
+/// groups (one per controller), one colour per group and a legend.
 pub struct Paths<'a> {
     pub scenario: &'a Scenario,
-    pub runs: &'a [&'a Run],
+    pub groups: Vec<(String, Vec<&'a Run>)>,
 }
 
-impl Paths<'_> {
+impl<'a> Paths<'a> {
+    /// The runs of one controller.
+    pub fn of_runs(scenario: &'a Scenario, runs: Vec<&'a Run>) -> Paths<'a> {
+        Paths {
+            scenario,
+            groups: vec![(String::new(), runs)],
+        }
+    }
+
+    fn runs(&self) -> impl Iterator<Item = &&'a Run> {
+        self.groups.iter().flat_map(|(_, runs)| runs)
+    }
+
     /// The x and y ranges that hold the world, the start, the target and every path.
     fn extent(&self) -> ((f64, f64), (f64, f64)) {
         let scenario = self.scenario;
         let mut points: Vec<Point> = vec![scenario.start.position, scenario.goal];
         points.extend(
-            self.runs
-                .iter()
+            self.runs()
                 .flat_map(|r| r.steps.iter().map(|s| Point::new(s.x, s.y))),
         );
         if let Some((lo, hi)) = scenario.world.bounds() {
@@ -103,26 +116,43 @@ impl Drawing for Paths<'_> {
                 .draw_series(blocks(grid).map(|(lo, hi)| Rectangle::new([lo, hi], BLACK.filled())))
                 .map_err(failed)?;
         }
-        for (k, run) in self.runs.iter().enumerate() {
-            let colour = COLOURS[k % COLOURS.len()];
-            chart
-                .draw_series(LineSeries::new(
-                    run.steps.iter().map(|s| (s.x, s.y)),
-                    colour.stroke_width(1),
-                ))
-                .map_err(failed)?;
-            // Where a run ended badly, a cross in its colour.
-            if let (Some(last), true) = (run.steps.last(), run.outcome != Outcome::Reached) {
-                chart
-                    .draw_series(std::iter::once(Cross::new(
-                        (last.x, last.y),
-                        4,
-                        colour.stroke_width(2),
-                    )))
+        let grouped = self.groups.len() > 1;
+        for (g, (label, runs)) in self.groups.iter().enumerate() {
+            for (k, run) in runs.iter().enumerate() {
+                let colour = COLOURS[if grouped { g } else { k } % COLOURS.len()];
+                let series = chart
+                    .draw_series(LineSeries::new(
+                        run.steps.iter().map(|s| (s.x, s.y)),
+                        colour.stroke_width(1),
+                    ))
                     .map_err(failed)?;
+                if grouped && k == 0 {
+                    series.label(label.as_str()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                    });
+                }
+                // Where a run ended badly, a cross in its colour.
+                if let (Some(last), true) = (run.steps.last(), run.outcome != Outcome::Reached) {
+                    chart
+                        .draw_series(std::iter::once(Cross::new(
+                            (last.x, last.y),
+                            4,
+                            colour.stroke_width(2),
+                        )))
+                        .map_err(failed)?;
+                }
             }
         }
-        if let Some(first) = self.runs.first() {
+        if grouped {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font((FONT, 12))
+                .draw()
+                .map_err(failed)?;
+        }
+        if let (false, Some(first)) = (grouped, self.runs().next()) {
             let half = scenario.sonar.cone_deg.to_radians() / 2.0;
             let every = (first.steps.len() / 5).max(1);
             for s in first.steps.iter().step_by(every) {

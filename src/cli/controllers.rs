@@ -1,0 +1,135 @@
+//! What `--controller` and `--controllers` name: a rule file, a controller
+//! named in `rules/controllers.toml` (a rule file with behaviours left out),
+//! or a built-in baseline.
+
+use super::files::{read_source, report};
+use super::{INPUT_ERRORS, USAGE};
+use crate::diagnostic::Problem;
+use crate::engine::Engine;
+use crate::sim::controller::{Command, Controller, FuzzyController, Sensed};
+use crate::source::Span;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Where the named controllers are listed.
+pub const NAMED: &str = "rules/controllers.toml";
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Named {
+    rules: String,
+    #[serde(default)]
+    disable: Vec<String>,
+    #[serde(default)]
+    #[allow(dead_code)] // documentation for the reader of the file
+    description: Option<String>,
+}
+
+/// Any controller the simulator can run.
+#[derive(Debug, Clone)]
+pub enum SimController {
+    Fuzzy(FuzzyController),
+}
+
+impl Controller for SimController {
+    fn behaviours(&self) -> Vec<String> {
+        match self {
+            SimController::Fuzzy(c) => c.behaviours(),
+        }
+    }
+
+    fn decide(&mut self, sensed: &Sensed) -> Command {
+        match self {
+            SimController::Fuzzy(c) => c.decide(sensed),
+        }
+    }
+}
+
+/// A resolved controller and the name results are shown under.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    pub name: String,
+    pub controller: SimController,
+    /// The rule file it was built from, if any (what `--watch` watches).
+    pub rules: Option<PathBuf>,
+}
+
+/// The named controllers of `rules/controllers.toml`, or the exit code after
+/// reporting why the file is malformed. A missing file names nothing.
+fn named() -> Result<BTreeMap<String, Named>, u8> {
+    let path = Path::new(NAMED);
+    if !path.is_file() {
+        return Ok(BTreeMap::new());
+    }
+    let source = read_source(path)?;
+    toml::from_str(&source.text).map_err(|error| {
+        let at = error.span().map(|r| Span::new(r.start, r.end)).unwrap_or_default();
+        let problem = Problem::ControllersInvalid {
+            message: error.message().to_string(),
+            help: "each entry is `[NAME]` with `rules = \"FILE.bbfm\"` and optionally `disable = [\"behaviour\", ...]` and `description`".into(),
+        };
+        report(&source, &[problem.at(at)]);
+        INPUT_ERRORS
+    })
+}
+
+/// Every name `resolve` knows besides file paths, for help and defaults.
+pub fn known_names() -> Result<Vec<String>, u8> {
+    Ok(named()?.into_keys().collect())
+}
+
+/// A rule file as a controller, with `disable` behaviours left out.
+fn fuzzy(path: &Path, disable: &[String]) -> Result<SimController, u8> {
+    let (_, mut ir, _) = super::files::load(path)?;
+    for name in disable {
+        if let Err(message) = ir.disable_behaviour(name) {
+            errln!("error: {}: {message}", path.display());
+            return Err(INPUT_ERRORS);
+        }
+    }
+    let tables = crate::compile::compile(&ir);
+    match FuzzyController::new(Engine::new(tables)) {
+        Ok(c) => Ok(SimController::Fuzzy(c)),
+        Err(message) => {
+            errln!("error: {}: {message}", path.display());
+            Err(INPUT_ERRORS)
+        }
+    }
+}
+
+/// Resolves `spec`: an existing file is a rule file; otherwise a name.
+pub fn resolve(spec: &str) -> Result<Resolved, u8> {
+    if spec.is_empty() {
+        errln!("error: an empty controller name");
+        return Err(USAGE);
+    }
+    let path = PathBuf::from(spec);
+    if path.exists() {
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| spec.to_string());
+        return Ok(Resolved {
+            name,
+            controller: fuzzy(&path, &[])?,
+            rules: Some(path),
+        });
+    }
+    let named = named()?;
+    if let Some(entry) = named.get(spec) {
+        let folder = Path::new(NAMED).parent().unwrap_or(Path::new("."));
+        let rules = folder.join(&entry.rules);
+        return Ok(Resolved {
+            name: spec.to_string(),
+            controller: fuzzy(&rules, &entry.disable)?,
+            rules: Some(rules),
+        });
+    }
+    let names: Vec<&str> = named.keys().map(String::as_str).collect();
+    errln!(
+        "error: `{spec}` is neither a rule file nor a known controller\n  = help: give a path to a .bbfm file, or one of: {}",
+        names.join(", ")
+    );
+    Err(USAGE)
+}
