@@ -40,11 +40,17 @@ pub struct Input {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Output {
     pub name: String,
+    /// `grid[j] = min + j * step`.
+    pub min: f64,
+    pub step: f64,
     pub grid: Vec<f64>,
     /// The smallest distance between two grid values that counts as different,
     /// for the magnitude tie-break.
     pub resolution: f64,
     pub term_names: Vec<String>,
+    /// Each term's shape, so that the engine's compact fast path can recompute
+    /// a sample exactly instead of storing it (see `engine::unimodal`).
+    pub shapes: Vec<Shape>,
     /// `samples[term][j]`: the membership of grid point `j` in the term.
     pub samples: Vec<Vec<f64>>,
     pub tiebreak: TieBreak,
@@ -155,9 +161,12 @@ fn output(variable: &ir::Variable, tiebreak: TieBreak) -> Output {
     let points = variable.grid_len();
     Output {
         name: variable.name.clone(),
+        min: variable.min,
+        step: variable.step.unwrap_or(0.0),
         grid: (0..points).map(|j| variable.grid_point(j)).collect(),
         resolution: variable.step.unwrap_or(0.0) * 1e-6,
         term_names: variable.terms.iter().map(|t| t.name.clone()).collect(),
+        shapes: variable.terms.iter().map(|t| t.shape).collect(),
         samples: variable
             .terms
             .iter()

@@ -4,14 +4,24 @@
 //!
 //! `Engine::decide` allocates nothing: every buffer lives in the engine and is
 //! sized when it is built. `Engine::decide_traced` also returns a [`Trace`].
+//!
+//! Two paths give the same decisions. The dense pass (`fusion`) builds every
+//! behaviour's aggregated set on the whole grid; it is the reference, and the
+//! trace uses it. The fast path (`range_fusion`) works on index ranges found
+//! from unimodal term tables (`unimodal`) and never builds the sets.
 
+mod footprint;
 mod fusion;
+mod range_fusion;
+mod ranges;
 mod trace;
+mod unimodal;
 
 pub use fusion::select;
 pub use trace::{BehaviourTrace, InputTrace, OutputTrace, RuleTrace, Stage, StageOutcome, Trace};
 
 use crate::compile::Tables;
+use range_fusion::{FastOutput, Objective, Scratch};
 use std::sync::Arc;
 
 /// Why a set of input values cannot be decided on.
@@ -51,6 +61,9 @@ pub struct Engine {
     /// grid, empty when `b` does not conclude on `o`.
     mu: Vec<Vec<f64>>,
     remaining: Vec<u32>,
+    /// Per output, the fast path's tables, or `None` where it takes the dense pass.
+    fast: Arc<Vec<Option<FastOutput>>>,
+    scratch: Scratch,
     decision: Vec<f64>,
     /// Per output, bit k set when the k-th behaviour in priority order
     /// narrowed its set in the last decision.
@@ -79,7 +92,11 @@ impl Engine {
             .map(|o| o.grid.len())
             .max()
             .unwrap_or(0);
+        let fast: Vec<Option<FastOutput>> =
+            (0..outputs).map(|o| FastOutput::new(&tables, o)).collect();
         Engine {
+            scratch: Scratch::new(fast.iter().flatten()),
+            fast: Arc::new(fast),
             used: vec![0.0; tables.inputs.len()],
             memberships: vec![0.0; tables.input_terms.len()],
             strengths: vec![0.0; rules],
@@ -100,11 +117,42 @@ impl Engine {
 
     /// One decision: the value of every output, in output order.
     pub fn decide(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
-        self.infer(inputs)?;
+        self.fire(inputs)?;
         for output in 0..self.tables.outputs.len() {
+            // The choice of path: an output whose concluded terms all have
+            // unimodal tables (checked when the engine was built) is decided on
+            // index ranges; any other output, e.g. one with a term that has two
+            // bumps, gets the dense pass over its aggregated sets.
+            (self.decision[output], self.narrowed[output]) = if self.fast[output].is_some() {
+                self.fuse_fast(output)
+            } else {
+                self.aggregate_output(output, true);
+                self.fuse(output, None)
+            };
+        }
+        Ok(&self.decision)
+    }
+
+    /// One decision on the dense pass only, as the reference for the fast
+    /// path (tests and benchmarks).
+    pub fn decide_dense(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
+        self.fire(inputs)?;
+        for output in 0..self.tables.outputs.len() {
+            self.aggregate_output(output, false);
             (self.decision[output], self.narrowed[output]) = self.fuse(output, None);
         }
         Ok(&self.decision)
+    }
+
+    /// Whether `output` takes the fast path in `decide`.
+    pub fn is_fast(&self, output: usize) -> bool {
+        self.fast[output].is_some()
+    }
+
+    /// Bytes of what `decide` reads on the fast path for every output (see
+    /// `footprint`), for the memory budget.
+    pub fn decision_table_bytes(&self) -> Option<usize> {
+        footprint::decision_table_bytes(&self.tables, &self.fast)
     }
 
     /// For the last decision: whether the behaviour at `position` in the
@@ -116,7 +164,10 @@ impl Engine {
 
     /// One decision with everything that led to it.
     pub fn decide_traced(&mut self, inputs: &[f64]) -> Result<Trace, InputError> {
-        self.infer(inputs)?;
+        self.fire(inputs)?;
+        for output in 0..self.tables.outputs.len() {
+            self.aggregate_output(output, false);
+        }
         let mut outputs = Vec::with_capacity(self.tables.outputs.len());
         for output in 0..self.tables.outputs.len() {
             let mut stages = Vec::new();
@@ -128,8 +179,9 @@ impl Engine {
         Ok(trace::build(self, inputs, outputs))
     }
 
-    /// Fuzzification and inference: fills memberships, strengths and mu.
-    fn infer(&mut self, inputs: &[f64]) -> Result<(), InputError> {
+    /// Fuzzification and rule strengths: fills used, memberships, strengths,
+    /// max_strength and active.
+    fn fire(&mut self, inputs: &[f64]) -> Result<(), InputError> {
         let tables = &*self.tables;
         if inputs.len() != tables.inputs.len() {
             return Err(InputError::WrongCount {
@@ -150,7 +202,6 @@ impl Engine {
                 self.memberships[t] = tables.input_terms[t].membership(x);
             }
         }
-        let outputs = tables.outputs.len();
         for (b, behaviour) in tables.behaviours.iter().enumerate() {
             let strengths = &mut self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
             let mut strongest = 0.0f64;
@@ -160,10 +211,24 @@ impl Engine {
             }
             self.max_strength[b] = strongest;
             self.active[b] = strongest >= behaviour.threshold;
-            for rules in &behaviour.outputs {
-                let mu = &mut self.mu[b * outputs + rules.output];
+        }
+        Ok(())
+    }
+
+    /// Inference on the dense grid: every behaviour's aggregated set on
+    /// `output` (only the active ones' when `active_only`).
+    fn aggregate_output(&mut self, output: usize, active_only: bool) {
+        let tables = &*self.tables;
+        let outputs = tables.outputs.len();
+        let samples = &tables.outputs[output].samples;
+        for (b, behaviour) in tables.behaviours.iter().enumerate() {
+            if active_only && !self.active[b] {
+                continue;
+            }
+            let strengths = &self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
+            for rules in behaviour.outputs.iter().filter(|r| r.output == output) {
+                let mu = &mut self.mu[b * outputs + output];
                 mu.fill(0.0);
-                let samples = &tables.outputs[rules.output].samples;
                 for group in &rules.groups {
                     let h = group
                         .rules
@@ -180,7 +245,27 @@ impl Engine {
                 }
             }
         }
-        Ok(())
+    }
+
+    /// The fast lexicographic selection for one output (see `range_fusion`).
+    fn fuse_fast(&mut self, output: usize) -> (f64, u64) {
+        let tables = &*self.tables;
+        let fast = self.fast[output].as_ref().expect("a fast output");
+        let objectives = tables.priority.iter().map(|&b| {
+            let behaviour = &tables.behaviours[b];
+            let rules = behaviour.outputs.iter().find(|r| r.output == output)?;
+            self.active[b].then(|| Objective {
+                groups: &rules.groups,
+                strengths: &self.strengths[self.rule_offset[b]..][..behaviour.rules.len()],
+            })
+        });
+        range_fusion::select(
+            &tables.outputs[output],
+            fast,
+            objectives,
+            tables.tolerance,
+            &mut self.scratch,
+        )
     }
 
     /// Lexicographic selection for one output over the behaviours in priority order.

@@ -221,3 +221,35 @@ fn no_rule_firing_leaves_the_whole_grid_to_the_tiebreak() {
     // x = 0: Hi = 0, a is zero everywhere; middle of 0 .. 1 is 0.5.
     assert!(close(decide(&text, 0.0), 0.5));
 }
+
+#[test]
+fn an_output_with_a_two_bump_term_takes_the_dense_pass_with_the_same_answers() {
+    let text = base(
+        "behaviour a { table (x) => (y) { Lo => Left  \n Hi => C } }
+         behaviour b { table (x) => (y) { - => Right } }",
+        "priority a > b  tiebreak y smallest",
+    );
+    let (_, mut tables) = crate::frontend::build(&SourceFile::new("test", &text)).expect("builds");
+    assert!(Engine::new(tables.clone()).is_fast(0));
+    // Give Left a second bump at the right end: its plateaus are no longer one range.
+    let samples = &mut tables.outputs[0].samples;
+    let right = samples[2].clone();
+    for (left, r) in samples[1].iter_mut().zip(right) {
+        *left = left.max(r);
+    }
+    let mut e = Engine::new(tables);
+    assert!(!e.is_fast(0));
+    for k in 0..=20 {
+        let x = k as f64 / 20.0;
+        let fast = e.decide(&[x]).expect("valid")[0];
+        let narrowed = [e.narrowed_any(0), e.narrowed_any(1)];
+        assert_eq!(e.decide_dense(&[x]).expect("valid")[0], fast);
+        assert_eq!([e.narrowed_any(0), e.narrowed_any(1)], narrowed);
+    }
+    // At x = 0.8 C (H = 0.8) wins, and its second bump 0.9 .. 1.0 is part of the plateau.
+    // At x = 0.2 Left (H = 0.8) wins on 0 .. 0.1 and on its second bump 0.9 .. 1.0;
+    // b (Right) then picks 1.0 from the second bump.
+    assert!(close(e.decide(&[0.2]).expect("valid")[0], 1.0));
+    // At x = 0.8 C (H = 0.8) wins on 0.4 .. 0.5, where Right is 0: `smallest` takes 0.4.
+    assert!(close(e.decide(&[0.8]).expect("valid")[0], 0.4));
+}

@@ -3,6 +3,7 @@
 mod architecture;
 mod cli;
 mod common;
+mod fast_path;
 mod fixtures;
 mod lint;
 mod properties;
