@@ -1,6 +1,7 @@
 //! Speed of the parts a user waits for: one decision of the bundled
 //! controller, parse + check + compile of its file, and a full lint of it.
-//! Run with `cargo bench --bench bbfm`; medians go in BENCHMARKS.md.
+//! Run with `cargo bench --bench bbfm -- --warm-up-time 1 --measurement-time 3`;
+//! medians go in BENCHMARKS.md.
 
 use bbfm::engine::Engine;
 use bbfm::source::SourceFile;
@@ -20,7 +21,7 @@ fn decide(c: &mut Criterion) {
     let mut engine = Engine::new(tables);
     // A wall ahead with the target to the left: obstacle avoidance and goal reaching both act.
     let inputs = [4.0, 0.6, 1.2, 0.5, 6.0, -0.05];
-    c.bench_function("decide rules/bbfm.bbfm (dense, trace off)", |b| {
+    c.bench_function("decide rules/bbfm.bbfm (one situation, trace off)", |b| {
         b.iter(|| {
             engine
                 .decide(black_box(&inputs))
@@ -28,6 +29,58 @@ fn decide(c: &mut Criterion) {
                 .unwrap_or(f64::NAN)
         })
     });
+    c.bench_function("decide rules/bbfm.bbfm (dense pass, one situation)", |b| {
+        b.iter(|| {
+            engine
+                .decide_dense(black_box(&inputs))
+                .map(|d| d[0])
+                .unwrap_or(f64::NAN)
+        })
+    });
+    let situations = situations();
+    let mut next = 0;
+    c.bench_function(
+        "decide rules/bbfm.bbfm (256 varied situations, per decision)",
+        |b| {
+            b.iter(|| {
+                next = (next + 1) % situations.len();
+                engine
+                    .decide(black_box(&situations[next]))
+                    .map(|d| d[0])
+                    .unwrap_or(f64::NAN)
+            })
+        },
+    );
+}
+
+/// Inputs d_l, d_f, d_r, alpha, rho, e_d: a few situations of the rule file's
+/// comments, then seeded random ones, half of them with an obstacle within
+/// 1 m so that obstacle avoidance (and at times local-minimum avoidance) acts.
+fn situations() -> Vec<[f64; 6]> {
+    let mut situations = vec![
+        [4.0, 4.0, 4.0, 0.0, 10.0, -0.1], // open space, target ahead
+        [4.0, 0.6, 1.2, 0.5, 6.0, -0.05], // wall ahead, target to the left
+        [0.3, 0.4, 4.0, 0.0, 5.0, -0.05], // left and front near
+        [0.3, 0.3, 0.3, 2.6, 5.0, 0.0],   // boxed in, target behind
+        [0.6, 4.0, 0.6, 0.1, 8.0, -0.1],  // corridor
+        [1.7, 2.0, 0.3, 1.6, 6.0, 0.05],  // wall on the right, target behind left
+        [4.0, 4.0, 4.0, 2.0, 3.0, 0.1],   // receding, target behind left
+        [4.0, 4.0, 4.0, -0.3, 0.05, 0.0], // at the target
+    ];
+    let mut noise = bbfm::rng::Noise::new(6);
+    while situations.len() < 256 {
+        let near = situations.len() % 2 == 0;
+        let mut distance = || {
+            let u = noise.uniform();
+            if near { 0.2 + 0.8 * u } else { 4.0 * u }
+        };
+        let (d_l, d_f, d_r) = (distance(), distance(), distance());
+        let alpha = std::f64::consts::PI * (2.0 * noise.uniform() - 1.0);
+        let rho = 20.0 * noise.uniform();
+        let e_d = 0.3 * (2.0 * noise.uniform() - 1.0);
+        situations.push([d_l, d_f, d_r, alpha, rho, e_d]);
+    }
+    situations
 }
 
 fn front_end(c: &mut Criterion) {
