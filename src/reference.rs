@@ -42,6 +42,17 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
     let mut decision = Vec::new();
     for (o, output) in controller.outputs.iter().enumerate() {
         let points = output.grid_len();
+        // Each term on the grid, once per decision (a cache, not a table: the
+        // tests run this evaluator on 100,000 situations).
+        let sampled: Vec<Vec<f64>> = output
+            .terms
+            .iter()
+            .map(|term| {
+                (0..points)
+                    .map(|j| output.sampled_membership(term, j))
+                    .collect()
+            })
+            .collect();
         let mut remaining: Vec<usize> = (0..points).collect();
         for &b in priority {
             let behaviour = &controller.behaviours[b];
@@ -53,8 +64,7 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
                 let mut value = 0.0f64;
                 for (rule, &h) in behaviour.rules.iter().zip(&strengths[b]) {
                     for c in rule.consequents.iter().filter(|c| c.output == o) {
-                        let term = &output.terms[c.term];
-                        value = value.max(h.min(output.sampled_membership(term, j)));
+                        value = value.max(h.min(sampled[c.term][j]));
                     }
                 }
                 value

@@ -162,6 +162,12 @@ impl Engine {
         self.narrowed.iter().any(|mask| mask & bit != 0)
     }
 
+    /// For the last decision, per output: bit k set when the k-th behaviour in
+    /// priority order narrowed that output's set.
+    pub fn narrowed_masks(&self) -> &[u64] {
+        &self.narrowed
+    }
+
     /// One decision with everything that led to it.
     pub fn decide_traced(&mut self, inputs: &[f64]) -> Result<Trace, InputError> {
         self.fire(inputs)?;
