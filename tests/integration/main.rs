@@ -6,6 +6,7 @@ mod common;
 mod fast_path;
 mod fixtures;
 mod lint;
+mod memory;
 mod properties;
 mod readme;
 mod rules;
