@@ -103,12 +103,12 @@ impl UnimodalTerm {
         // Rising side: non-decreasing, so the samples below c come first.
         let rise = &self.guide[..=self.peak];
         let sure_below = rise.partition_point(|&g| g < guide_c);
-        let unsure_end = rise.partition_point(|&g| g <= guide_c);
+        let unsure_end = sure_below + prefix(&rise[sure_below..], |&g| g <= guide_c);
         let first = sure_below + partition(sure_below..unsure_end, |j| self.value(j) < c);
         // Falling side: non-increasing, so the samples at least c come first.
         let fall = &self.guide[self.peak..];
         let sure_above = fall.partition_point(|&g| g > guide_c);
-        let unsure_end = fall.partition_point(|&g| g >= guide_c);
+        let unsure_end = sure_above + prefix(&fall[sure_above..], |&g| g >= guide_c);
         let kept = sure_above
             + partition(self.peak + sure_above..self.peak + unsure_end, |j| {
                 self.value(j) >= c
@@ -120,6 +120,16 @@ impl UnimodalTerm {
     /// Heap bytes of the table, for the memory budget.
     pub fn heap_bytes(&self) -> usize {
         self.guide.capacity() * std::mem::size_of::<f32>()
+    }
+}
+
+/// How many items at the start of `items` satisfy `pred`, which holds on a
+/// prefix: a few steps of linear scan first, since the run of guide values
+/// equal to the cutoff's is usually empty or one or two long.
+fn prefix(items: &[f32], pred: impl Fn(&f32) -> bool) -> usize {
+    match items.iter().take(4).position(|g| !pred(g)) {
+        Some(n) => n,
+        None => 4.min(items.len()) + items[4.min(items.len())..].partition_point(pred),
     }
 }
 
