@@ -210,32 +210,28 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
         ])
     })?;
     let mut errors = Vec::new();
-    let mut world = World::default();
+    let (mut segments, mut circles, mut grids) = (Vec::new(), Vec::new(), Vec::new());
     let p = |xy: [f64; 2]| Point::new(xy[0], xy[1]);
     for r in &parsed.rectangle {
         let (a, b) = (p(r.min), p(r.max));
         let corners = [a, Point::new(b.x, a.y), b, Point::new(a.x, b.y)];
-        world
-            .segments
-            .extend((0..4).map(|i| Segment::new(corners[i], corners[(i + 1) % 4])));
+        segments.extend((0..4).map(|i| Segment::new(corners[i], corners[(i + 1) % 4])));
     }
     for polygon in &parsed.polygon {
         let n = polygon.points.len();
-        world.segments.extend(
+        segments.extend(
             (0..n).map(|i| Segment::new(p(polygon.points[i]), p(polygon.points[(i + 1) % n]))),
         );
     }
-    world
-        .segments
-        .extend(parsed.wall.iter().map(|w| Segment::new(p(w.from), p(w.to))));
-    world.circles.extend(parsed.circle.iter().map(|c| Circle {
+    segments.extend(parsed.wall.iter().map(|w| Segment::new(p(w.from), p(w.to))));
+    circles.extend(parsed.circle.iter().map(|c| Circle {
         center: p(c.center),
         radius: c.radius,
     }));
     if let Some(map_name) = &parsed.map {
         let yaml_path = folder.join(map_name.get_ref());
         match load_map(&yaml_path, read) {
-            Ok(grid) => world.grids.push(grid),
+            Ok(grid) => grids.push(grid),
             Err(MapFailure::Missing(message)) => errors.push(invalid(
                 span(map_name.span()),
                 format!("cannot read the map `{}`: {message}", yaml_path.display()),
@@ -265,6 +261,30 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "write finite numbers",
         ));
     }
+    // Obstacles with a coordinate that is not a finite number (or a circle
+    // without a positive radius) cannot be placed: say so and leave them out.
+    let finite = |q: &Point| q.x.is_finite() && q.y.is_finite();
+    let bad_segments = segments
+        .iter()
+        .filter(|s| !(finite(&s.a) && finite(&s.b)))
+        .count();
+    let bad_circles = circles
+        .iter()
+        .filter(|c| !(finite(&c.center) && c.radius.is_finite() && c.radius > 0.0))
+        .count();
+    if bad_segments + bad_circles > 0 {
+        errors.push(invalid(
+            span(parsed.start.span()),
+            format!(
+                "{bad_segments} wall or polygon edge(s) and {bad_circles} circle(s) have a coordinate that is not a finite number or a radius that is not positive"
+            ),
+            "in this scenario",
+            "give every obstacle finite coordinates and every circle a positive radius",
+        ));
+        segments.retain(|s| finite(&s.a) && finite(&s.b));
+        circles.retain(|c| finite(&c.center) && c.radius.is_finite() && c.radius > 0.0);
+    }
+    let world = World::new(segments, circles, grids);
     let position = Point::new(start.x, start.y);
     let clearance = world.clearance(&position, 10.0);
     if clearance < parsed.robot.body_radius_m {

@@ -141,10 +141,11 @@ mod tests {
 
     #[test]
     fn a_wall_ahead_is_read_by_the_front_sensors_at_its_range() {
-        let world = World {
-            segments: vec![Segment::new(Point::new(2.2, -5.0), Point::new(2.2, 5.0))],
-            ..World::default()
-        };
+        let world = World::new(
+            vec![Segment::new(Point::new(2.2, -5.0), Point::new(2.2, 5.0))],
+            vec![],
+            vec![],
+        );
         let sonar = SonarParams::default();
         let r = sonar.read(
             &world,
@@ -175,10 +176,7 @@ mod tests {
             center: mount + heading(edge) * 3.0,
             radius: 0.05,
         };
-        let world = World {
-            circles: vec![post],
-            ..World::default()
-        };
+        let world = World::new(vec![], vec![post], vec![]);
         let r = sonar.read(
             &world,
             &pose(),

@@ -7,6 +7,7 @@
 //! (Amanatides-Woo), so a grid of any size costs only the cells a ray crosses.
 
 use super::geometry::{Circle, Point, Segment, Vector};
+use super::index::Index;
 
 /// An occupancy grid: `occupied[row * width + col]`, row 0 at `origin.y`.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,6 +26,31 @@ impl Grid {
             && (col as usize) < self.width
             && (row as usize) < self.height
             && self.occupied[row as usize * self.width + col as usize]
+    }
+
+    /// Whether the point lies in an occupied cell.
+    fn occupied_at(&self, p: &Point) -> bool {
+        let local = (p - self.origin) / self.resolution;
+        self.cell(local.x.floor() as i64, local.y.floor() as i64)
+    }
+
+    /// Occupied cells with a free (or outside) 4-neighbour, as (lower-left,
+    /// upper-right) corners: the nearest occupied point to any free point is on one.
+    pub fn boundary_cells(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
+        let (w, h) = (self.width as i64, self.height as i64);
+        (0..h)
+            .flat_map(move |row| (0..w).map(move |col| (col, row)))
+            .filter(move |&(col, row)| {
+                self.cell(col, row)
+                    && !(self.cell(col - 1, row)
+                        && self.cell(col + 1, row)
+                        && self.cell(col, row - 1)
+                        && self.cell(col, row + 1))
+            })
+            .map(move |(col, row)| {
+                let lo = self.origin + Vector::new(col as f64, row as f64) * self.resolution;
+                (lo, lo + Vector::new(self.resolution, self.resolution))
+            })
     }
 
     /// Distance along a unit ray to the first occupied cell, up to `max`.
@@ -96,61 +122,67 @@ impl Grid {
             }
         }
     }
+}
 
-    /// Distance from `p` to the nearest occupied cell within `radius` (else `radius`).
-    fn distance(&self, p: &Point, radius: f64) -> f64 {
-        let local = (p - self.origin) / self.resolution;
-        let reach = (radius / self.resolution).ceil() as i64 + 1;
-        let (c0, r0) = (local.x.floor() as i64, local.y.floor() as i64);
-        let mut best = radius;
-        for row in r0 - reach..=r0 + reach {
-            for col in c0 - reach..=c0 + reach {
-                if !self.cell(col, row) {
-                    continue;
-                }
-                // Distance from p to the cell square.
-                let dx = (col as f64 - local.x)
-                    .max(local.x - (col + 1) as f64)
-                    .max(0.0);
-                let dy = (row as f64 - local.y)
-                    .max(local.y - (row + 1) as f64)
-                    .max(0.0);
-                best = best.min((dx * dx + dy * dy).sqrt() * self.resolution);
-            }
-        }
-        best
+/// Everything a robot can bump into, with a spatial index built once, so
+/// that queries cost O(log n) in the number of obstacles.
+#[derive(Debug, Clone, Default)]
+pub struct World {
+    segments: Vec<Segment>,
+    circles: Vec<Circle>,
+    grids: Vec<Grid>,
+    index: Index,
+}
+
+impl PartialEq for World {
+    /// Worlds are equal when their obstacles are (the index follows from them).
+    fn eq(&self, other: &World) -> bool {
+        self.segments == other.segments
+            && self.circles == other.circles
+            && self.grids == other.grids
     }
 }
 
-/// Everything a robot can bump into.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct World {
-    pub segments: Vec<Segment>,
-    pub circles: Vec<Circle>,
-    pub grids: Vec<Grid>,
-}
-
 impl World {
+    pub fn new(segments: Vec<Segment>, circles: Vec<Circle>, grids: Vec<Grid>) -> World {
+        let index = Index::new(&segments, &circles, &grids);
+        World {
+            segments,
+            circles,
+            grids,
+            index,
+        }
+    }
+
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    pub fn circles(&self) -> &[Circle] {
+        &self.circles
+    }
+
+    pub fn grids(&self) -> &[Grid] {
+        &self.grids
+    }
+
     /// Distance along a unit ray to the nearest obstacle, capped at `max`.
     pub fn ray(&self, origin: &Point, direction: &Vector, max: f64) -> f64 {
-        let segments = self
-            .segments
-            .iter()
-            .filter_map(|s| s.ray(origin, direction));
-        let circles = self.circles.iter().filter_map(|c| c.ray(origin, direction));
+        let shapes = self.index.ray(origin, direction, max);
         let grids = self
             .grids
             .iter()
             .filter_map(|g| g.ray(origin, direction, max));
-        segments.chain(circles).chain(grids).fold(max, f64::min)
+        shapes.into_iter().chain(grids).fold(max, f64::min)
     }
 
-    /// Distance from `p` to the nearest obstacle, capped at `max`.
+    /// Distance from `p` to the nearest obstacle (0 inside a grid's occupied
+    /// cell), capped at `max`.
     pub fn clearance(&self, p: &Point, max: f64) -> f64 {
-        let segments = self.segments.iter().map(|s| s.distance(p));
-        let circles = self.circles.iter().map(|c| c.distance(p));
-        let grids = self.grids.iter().map(|g| g.distance(p, max));
-        segments.chain(circles).chain(grids).fold(max, f64::min)
+        if self.grids.iter().any(|g| g.occupied_at(p)) {
+            return 0.0;
+        }
+        self.index.distance(p).map_or(max, |d| d.min(max))
     }
 
     /// The bounding box of every obstacle, for plots: (min, max).
@@ -197,14 +229,12 @@ mod tests {
     #[test]
     fn a_grid_wall_and_the_same_wall_as_a_segment_read_alike() {
         // Column 30 covers x in [2.0, 2.1): its near face is the line x = 2.
-        let grid = World {
-            grids: vec![grid_with_wall_at_col(30)],
-            ..World::default()
-        };
-        let segment = World {
-            segments: vec![Segment::new(Point::new(2.0, -1.0), Point::new(2.0, 1.0))],
-            ..World::default()
-        };
+        let grid = World::new(vec![], vec![], vec![grid_with_wall_at_col(30)]);
+        let segment = World::new(
+            vec![Segment::new(Point::new(2.0, -1.0), Point::new(2.0, 1.0))],
+            vec![],
+            vec![],
+        );
         for angle in [-0.4, -0.1, 0.0, 0.2, 0.45] {
             let a = grid.ray(&Point::origin(), &heading(angle), 4.0);
             let b = segment.ray(&Point::origin(), &heading(angle), 4.0);

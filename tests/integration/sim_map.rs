@@ -81,10 +81,10 @@ fn boundary_walls(grid: &Grid) -> String {
 fn a_map_and_its_polygons_read_the_same() {
     let head = "start = { x = 0, y = 0, theta_deg = 90 }\ngoal = { x = 1.9, y = 2.5 }\n";
     let mapped = scenario(&format!("{head}map = \"maps/office1.yaml\"\n"));
-    let grid = &mapped.world.grids[0];
+    let grid = &mapped.world.grids()[0];
     let walls = boundary_walls(grid);
     let drawn = scenario(&format!("{head}{walls}"));
-    assert!(drawn.world.grids.is_empty() && drawn.world.segments.len() > 20);
+    assert!(drawn.world.grids().is_empty() && drawn.world.segments().len() > 20);
 
     let (lo, hi) = mapped.world.bounds().expect("the map has bounds");
     let body = mapped.robot.body_radius_m;

@@ -95,12 +95,12 @@ impl Drawing for Paths<'_> {
             .map_err(failed)?;
         let world = &scenario.world;
         chart
-            .draw_series(world.segments.iter().map(|s| {
+            .draw_series(world.segments().iter().map(|s| {
                 PathElement::new(vec![(s.a.x, s.a.y), (s.b.x, s.b.y)], BLACK.stroke_width(2))
             }))
             .map_err(failed)?;
         chart
-            .draw_series(world.circles.iter().map(|c| {
+            .draw_series(world.circles().iter().map(|c| {
                 let ring: Vec<(f64, f64)> = (0..=36)
                     .map(|k| {
                         let p =
@@ -111,7 +111,7 @@ impl Drawing for Paths<'_> {
                 PathElement::new(ring, BLACK.stroke_width(2))
             }))
             .map_err(failed)?;
-        for grid in &world.grids {
+        for grid in world.grids() {
             chart
                 .draw_series(blocks(grid).map(|(lo, hi)| Rectangle::new([lo, hi], BLACK.filled())))
                 .map_err(failed)?;
