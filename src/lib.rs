@@ -6,6 +6,7 @@
 //! `source` -> `syntax` -> `ir` -> `check` -> `compile` -> `engine`, with
 //! `frontend` chaining the stages and `cli` the only place that touches files.
 
+pub mod baseline;
 pub mod check;
 pub mod cli;
 pub mod compile;

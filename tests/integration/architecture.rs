@@ -86,6 +86,25 @@ fn stages_only_look_backwards() {
 }
 
 #[test]
+fn baselines_know_the_simulator_and_nothing_of_rule_files() {
+    assert_no_reference(
+        "baseline",
+        &[
+            "engine",
+            "compile",
+            "ir",
+            "syntax",
+            "source",
+            "check",
+            "lint",
+            "frontend",
+            "reference",
+            "cli",
+        ],
+    );
+}
+
+#[test]
 fn nothing_outside_syntax_names_pest() {
     for path in files_with_extension("src", "rs") {
         let name = relative(&path);

@@ -1,6 +1,7 @@
 //! The integration tests: one binary, one module per concern.
 
 mod architecture;
+mod baselines;
 mod cli;
 mod common;
 mod fixtures;
