@@ -34,8 +34,9 @@
 //!
 //! Turning on the spot (u = 0) is never blocked (a round body sweeps nothing
 //! new); it is graded by the free straight line it turns to, `F` of the
-//! line at heading `omega T`, so turning away from a wall scores by the room
-//! it faces and standing still by the room ahead. An arc's free length is
+//! line at heading `omega heading_periods T` (the horizon of the target
+//! heading below), so turning away from a wall scores by the room it faces
+//! and standing still by the room ahead. An arc's free length is
 //! at most its length up to a quarter circle (see `arc::MAX_SWEEP`), so an
 //! arc that curls up short of an obstacle is not taken for a way past it.
 //! `F` is tabulated at curvatures `tan(psi) / 1 m` for psi evenly
@@ -275,7 +276,7 @@ impl Controller for Moasm {
             *free = if c.u > 0.0 {
                 0.0
             } else {
-                free_length_turned(c.omega * period, &points, radius)
+                free_length_turned(c.omega * p.heading_periods * period, &points, radius)
             };
         }
         self.points = points;

@@ -49,13 +49,14 @@ fn each_baseline_runs_scenario_1_to_a_finite_end() {
             outcomes.push(format!("{name} {seed}: {:?}", r.outcome));
         }
     }
-    // What actually happens in our reconstruction of the world (see the
-    // baselines' module docs): both stall in front of the box across the way.
+    // What actually happens in our reconstruction of the world: MOASM goes
+    // round the box across the way, as the paper's Figure 10(b) does; the
+    // potential field stalls in front of it, its classic local minimum.
     assert_eq!(
         outcomes,
         [
-            "moasm 1: Stuck",
-            "moasm 2: Stuck",
+            "moasm 1: Reached",
+            "moasm 2: Reached",
             "potential-field 1: Stuck",
             "potential-field 2: Stuck"
         ]
@@ -131,7 +132,8 @@ fn moasm_never_drives_into_a_seen_obstacle_within_one_period() {
             moved += 1;
         }
     }
-    // It does not buy safety by standing still (about a third of these
-    // random rings are near on most sides).
-    assert!(moved > 200, "moved in {moved} of 1000 cases");
+    // It does not buy safety by never moving: in these random rings, near
+    // on most sides, it drives in about one case in six and otherwise
+    // turns on the spot towards the room it sees.
+    assert!(moved > 100, "moved in {moved} of 1000 cases");
 }
