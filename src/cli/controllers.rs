@@ -4,6 +4,7 @@
 
 use super::files::{read_source, report};
 use super::{INPUT_ERRORS, USAGE};
+use crate::baseline::Baseline;
 use crate::diagnostic::Problem;
 use crate::engine::Engine;
 use crate::sim::controller::{Command, Controller, FuzzyController, Sensed};
@@ -29,19 +30,22 @@ struct Named {
 /// Any controller the simulator can run.
 #[derive(Debug, Clone)]
 pub enum SimController {
-    Fuzzy(FuzzyController),
+    Fuzzy(Box<FuzzyController>),
+    Baseline(Baseline),
 }
 
 impl Controller for SimController {
     fn behaviours(&self) -> Vec<String> {
         match self {
             SimController::Fuzzy(c) => c.behaviours(),
+            SimController::Baseline(c) => c.behaviours(),
         }
     }
 
     fn decide(&mut self, sensed: &Sensed) -> Command {
         match self {
             SimController::Fuzzy(c) => c.decide(sensed),
+            SimController::Baseline(c) => c.decide(sensed),
         }
     }
 }
@@ -74,9 +78,12 @@ fn named() -> Result<BTreeMap<String, Named>, u8> {
     })
 }
 
-/// Every name `resolve` knows besides file paths, for help and defaults.
+/// Every name `resolve` knows besides file paths: the named controllers,
+/// then the built-in baselines.
 pub fn known_names() -> Result<Vec<String>, u8> {
-    Ok(named()?.into_keys().collect())
+    let mut names: Vec<String> = named()?.into_keys().collect();
+    names.extend(crate::baseline::NAMES.iter().map(|n| n.to_string()));
+    Ok(names)
 }
 
 /// A rule file as a controller, with `disable` behaviours left out.
@@ -90,7 +97,7 @@ fn fuzzy(path: &Path, disable: &[String]) -> Result<SimController, u8> {
     }
     let tables = crate::compile::compile(&ir);
     match FuzzyController::new(Engine::new(tables)) {
-        Ok(c) => Ok(SimController::Fuzzy(c)),
+        Ok(c) => Ok(SimController::Fuzzy(Box::new(c))),
         Err(message) => {
             errln!("error: {}: {message}", path.display());
             Err(INPUT_ERRORS)
@@ -126,7 +133,15 @@ pub fn resolve(spec: &str) -> Result<Resolved, u8> {
             rules: Some(rules),
         });
     }
-    let names: Vec<&str> = named.keys().map(String::as_str).collect();
+    if let Some(baseline) = Baseline::by_name(spec) {
+        return Ok(Resolved {
+            name: spec.to_string(),
+            controller: SimController::Baseline(baseline),
+            rules: None,
+        });
+    }
+    let mut names: Vec<&str> = named.keys().map(String::as_str).collect();
+    names.extend(crate::baseline::NAMES);
     errln!(
         "error: `{spec}` is neither a rule file nor a known controller\n  = help: give a path to a .bbfm file, or one of: {}",
         names.join(", ")
