@@ -100,5 +100,11 @@ fn lint(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, decide, front_end, lint);
+// No HTML plots: criterion draws them with plotters, whose text needs a
+// registered font (bbfm registers its own only when it draws figures).
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = decide, front_end, lint
+}
 criterion_main!(benches);

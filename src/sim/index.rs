@@ -118,17 +118,28 @@ impl SelectionFunction<Item> for Crossed {
 
 #[derive(Debug, Clone, Default)]
 pub struct Index {
+    /// Below `SCAN_LIMIT` shapes a plain scan beats walking the tree.
+    few: Vec<Item>,
     shapes: RTree<Item>,
     cells: RTree<Item>,
 }
 
+/// Measured on the bundled worlds (a few dozen segments): scanning them is
+/// about twice as fast as the tree's traversal; the tree wins beyond ~100.
+const SCAN_LIMIT: usize = 64;
+
 impl Index {
     pub fn new(segments: &[Segment], circles: &[Circle], grids: &[Grid]) -> Index {
-        let shapes = segments
+        let shapes: Vec<Item> = segments
             .iter()
             .map(|s| Item::new(Shape::Segment(*s)))
             .chain(circles.iter().map(|c| Item::new(Shape::Circle(*c))))
             .collect();
+        let few = if shapes.len() <= SCAN_LIMIT {
+            shapes.clone()
+        } else {
+            Vec::new()
+        };
         let cells = grids
             .iter()
             .flat_map(|g| {
@@ -137,6 +148,7 @@ impl Index {
             })
             .collect();
         Index {
+            few,
             shapes: RTree::bulk_load(shapes),
             cells: RTree::bulk_load(cells),
         }
@@ -144,6 +156,14 @@ impl Index {
 
     /// The nearest distance along a unit ray to a segment or circle, if within `max`.
     pub fn ray(&self, origin: &Point, direction: &Vector, max: f64) -> Option<f64> {
+        if !self.few.is_empty() {
+            return self
+                .few
+                .iter()
+                .filter_map(|item| item.ray(origin, direction))
+                .filter(|t| *t <= max)
+                .min_by(f64::total_cmp);
+        }
         let select = Crossed {
             origin: *origin,
             inverse: Vector::new(1.0 / direction.x, 1.0 / direction.y),
@@ -159,7 +179,14 @@ impl Index {
     /// The distance from `p` to the nearest obstacle (grid cells included), if any.
     pub fn distance(&self, p: &Point) -> Option<f64> {
         let at = [p.x, p.y];
-        let shapes = self.shapes.nearest_neighbor(at).map(|i| i.distance(p));
+        let shapes = if self.few.is_empty() {
+            self.shapes.nearest_neighbor(at).map(|i| i.distance(p))
+        } else {
+            self.few
+                .iter()
+                .map(|i| i.distance(p))
+                .min_by(f64::total_cmp)
+        };
         let cells = self.cells.nearest_neighbor(at).map(|i| i.distance(p));
         match (shapes, cells) {
             (Some(a), Some(b)) => Some(a.min(b)),
@@ -192,6 +219,7 @@ mod tests {
             })
             .collect();
         let index = Index::new(&segments, &circles, &[]);
+        assert!(index.few.is_empty(), "the tree is under test");
         for _ in 0..2000 {
             let p = Point::new(r(-11.0, 11.0), r(-11.0, 11.0));
             let d = heading(r(-3.2, 3.2));

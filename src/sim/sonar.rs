@@ -7,11 +7,12 @@
 //! neighbouring rays are 0.175 m apart: an obstacle at least 0.18 m wide
 //! inside the cone is never missed at any range up to 4 m.
 
-use super::geometry::{Point, heading};
+use super::geometry::{Vector, heading};
 use super::robot::Pose;
 use super::world::World;
 use crate::rng::Noise;
 use serde::Deserialize;
+use std::sync::OnceLock;
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -25,6 +26,56 @@ pub struct SonarParams {
     pub right: Vec<usize>,
     pub front: Vec<usize>,
     pub left: Vec<usize>,
+    /// The ray directions relative to the heading, computed once (see `Fan`).
+    #[serde(skip)]
+    fan: OnceLock<Fan>,
+}
+
+/// Unit vectors relative to the heading: each sensor's axis and its rays.
+/// Rotating them by the heading costs one sine and cosine per reading
+/// instead of one per ray. It remembers the layout it was built for, so a
+/// changed layout is never read with stale directions.
+#[derive(Debug, Clone, PartialEq)]
+struct Fan {
+    layout: (Vec<f64>, f64, usize),
+    axes: Vec<Vector>,
+    rays: Vec<Vec<Vector>>,
+}
+
+impl Fan {
+    fn built_for(&self, params: &SonarParams) -> bool {
+        let (angles, cone, rays) = &self.layout;
+        *angles == params.angles_deg && *cone == params.cone_deg && *rays == params.rays_per_cone
+    }
+
+    fn of(params: &SonarParams) -> Fan {
+        let half_cone = params.cone_deg.to_radians() / 2.0;
+        let rays = params.rays_per_cone.max(1);
+        let offset = |k: usize| {
+            if rays == 1 {
+                0.0
+            } else {
+                -half_cone + 2.0 * half_cone * k as f64 / (rays - 1) as f64
+            }
+        };
+        Fan {
+            layout: params.layout(),
+            axes: params
+                .angles_deg
+                .iter()
+                .map(|a| heading(a.to_radians()))
+                .collect(),
+            rays: params
+                .angles_deg
+                .iter()
+                .map(|a| {
+                    (0..rays)
+                        .map(|k| heading(a.to_radians() + offset(k)))
+                        .collect()
+                })
+                .collect(),
+        }
+    }
 }
 
 impl Default for SonarParams {
@@ -37,6 +88,7 @@ impl Default for SonarParams {
             right: vec![1, 2, 3],
             front: vec![4, 5],
             left: vec![6, 7, 8],
+            fan: OnceLock::new(),
         }
     }
 }
@@ -72,27 +124,25 @@ impl SonarParams {
         noise: &SonarNoise,
         rng: &mut Noise,
     ) -> Readings {
-        let half_cone = self.cone_deg.to_radians() / 2.0;
-        let rays = self.rays_per_cone.max(1);
-        let sensors: Vec<f64> = self
-            .angles_deg
+        let cached = self.fan.get_or_init(|| Fan::of(self));
+        let rebuilt;
+        let fan = if cached.built_for(self) {
+            cached
+        } else {
+            rebuilt = Fan::of(self);
+            &rebuilt
+        };
+        let (cos, sin) = (pose.theta.cos(), pose.theta.sin());
+        let turn = |v: &Vector| Vector::new(cos * v.x - sin * v.y, sin * v.x + cos * v.y);
+        let sensors: Vec<f64> = fan
+            .axes
             .iter()
-            .map(|angle| {
-                let axis = pose.theta + angle.to_radians();
-                let mount = pose.position + heading(axis) * body_radius;
-                let clean = (0..rays)
-                    .map(|k| {
-                        let offset = if rays == 1 {
-                            0.0
-                        } else {
-                            -half_cone + 2.0 * half_cone * k as f64 / (rays - 1) as f64
-                        };
-                        world.ray(
-                            &Point::from(mount.coords),
-                            &heading(axis + offset),
-                            self.range_m,
-                        )
-                    })
+            .zip(&fan.rays)
+            .map(|(axis, rays)| {
+                let mount = pose.position + turn(axis) * body_radius;
+                let clean = rays
+                    .iter()
+                    .map(|ray| world.ray(&mount, &turn(ray), self.range_m))
                     .fold(self.range_m, f64::min);
                 self.noisy(clean, noise, rng)
             })
@@ -110,6 +160,10 @@ impl SonarParams {
             left: group(&self.left),
             sensors,
         }
+    }
+
+    fn layout(&self) -> (Vec<f64>, f64, usize) {
+        (self.angles_deg.clone(), self.cone_deg, self.rays_per_cone)
     }
 
     fn noisy(&self, clean: f64, noise: &SonarNoise, rng: &mut Noise) -> f64 {
@@ -130,7 +184,7 @@ impl SonarParams {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::geometry::{Circle, Segment};
+    use crate::sim::geometry::{Circle, Point, Segment};
 
     fn pose() -> Pose {
         Pose {

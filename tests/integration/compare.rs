@@ -13,6 +13,22 @@ fn bbfm(args: &[&str]) -> std::process::Output {
         .expect("bbfm runs")
 }
 
+/// Rounds every number to 6 decimals: the snapshot pins the results, not the
+/// last bits of floating-point sums, which move when an equivalent formula
+/// (e.g. a rotation instead of a sine) is used.
+fn round(value: &mut serde_json::Value) {
+    match value {
+        serde_json::Value::Number(n) => {
+            if let Some(x) = n.as_f64().filter(|_| !n.is_i64() && !n.is_u64()) {
+                *value = serde_json::json!((x * 1e6).round() / 1e6);
+            }
+        }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(round),
+        serde_json::Value::Object(map) => map.values_mut().for_each(round),
+        _ => {}
+    }
+}
+
 #[test]
 fn compare_json_for_fixed_seeds() {
     let dir = std::env::temp_dir().join(format!("bbfm-compare-{}", std::process::id()));
@@ -33,7 +49,8 @@ fn compare_json_for_fixed_seeds() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let mut json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    round(&mut json);
     insta::assert_json_snapshot!(json);
     let report = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
     assert!(report.contains("| Index | bbfm | bbfm (paper) | bbfm-no-lm | bbfm-no-lm (paper) |"));
