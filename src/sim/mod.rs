@@ -7,6 +7,7 @@
 
 pub mod controller;
 pub mod geometry;
+pub mod grid;
 pub mod index;
 pub mod map;
 pub mod plot;

@@ -7,122 +7,9 @@
 //! (Amanatides-Woo), so a grid of any size costs only the cells a ray crosses.
 
 use super::geometry::{Circle, Point, Segment, Vector};
+pub use super::grid::Grid;
+use super::grid::OpenSpace;
 use super::index::Index;
-
-/// An occupancy grid: `occupied[row * width + col]`, row 0 at `origin.y`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Grid {
-    pub origin: Point,
-    pub resolution: f64,
-    pub width: usize,
-    pub height: usize,
-    pub occupied: Vec<bool>,
-}
-
-impl Grid {
-    fn cell(&self, col: i64, row: i64) -> bool {
-        col >= 0
-            && row >= 0
-            && (col as usize) < self.width
-            && (row as usize) < self.height
-            && self.occupied[row as usize * self.width + col as usize]
-    }
-
-    /// Whether the point lies in an occupied cell.
-    fn occupied_at(&self, p: &Point) -> bool {
-        let local = (p - self.origin) / self.resolution;
-        self.cell(local.x.floor() as i64, local.y.floor() as i64)
-    }
-
-    /// Occupied cells with a free (or outside) 4-neighbour, as (lower-left,
-    /// upper-right) corners: the nearest occupied point to any free point is on one.
-    pub fn boundary_cells(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
-        let (w, h) = (self.width as i64, self.height as i64);
-        (0..h)
-            .flat_map(move |row| (0..w).map(move |col| (col, row)))
-            .filter(move |&(col, row)| {
-                self.cell(col, row)
-                    && !(self.cell(col - 1, row)
-                        && self.cell(col + 1, row)
-                        && self.cell(col, row - 1)
-                        && self.cell(col, row + 1))
-            })
-            .map(move |(col, row)| {
-                let lo = self.origin + Vector::new(col as f64, row as f64) * self.resolution;
-                (lo, lo + Vector::new(self.resolution, self.resolution))
-            })
-    }
-
-    /// Distance along a unit ray to the first occupied cell, up to `max`.
-    fn ray(&self, origin: &Point, direction: &Vector, max: f64) -> Option<f64> {
-        let local = (origin - self.origin) / self.resolution;
-        let (mut col, mut row) = (local.x.floor() as i64, local.y.floor() as i64);
-        if self.cell(col, row) {
-            return Some(0.0);
-        }
-        let step_col: i64 = if direction.x > 0.0 { 1 } else { -1 };
-        let step_row: i64 = if direction.y > 0.0 { 1 } else { -1 };
-        let next = |p: f64, cell: i64, step: i64| {
-            if step > 0 {
-                (cell + 1) as f64 - p
-            } else {
-                p - cell as f64
-            }
-        };
-        let delta_col = if direction.x != 0.0 {
-            1.0 / direction.x.abs()
-        } else {
-            f64::INFINITY
-        };
-        let delta_row = if direction.y != 0.0 {
-            1.0 / direction.y.abs()
-        } else {
-            f64::INFINITY
-        };
-        // An axis the ray does not move along is never crossed (and 0 * inf would be NaN).
-        let first = |p: f64, cell: i64, step: i64, delta: f64| {
-            if delta.is_finite() {
-                next(p, cell, step) * delta
-            } else {
-                f64::INFINITY
-            }
-        };
-        let mut t_col = first(local.x, col, step_col, delta_col);
-        let mut t_row = first(local.y, row, step_row, delta_row);
-        let limit = max / self.resolution;
-        loop {
-            if t_col.min(t_row) > limit {
-                return None;
-            }
-            // Outside the grid and moving away from it: nothing more to meet.
-            let (w, h) = (self.width as i64, self.height as i64);
-            if (col < 0 && step_col < 0)
-                || (col >= w && step_col > 0)
-                || (row < 0 && step_row < 0)
-                || (row >= h && step_row > 0)
-            {
-                return None;
-            }
-            let t = if t_col < t_row {
-                col += step_col;
-                let t = t_col;
-                t_col += delta_col;
-                t
-            } else {
-                row += step_row;
-                let t = t_row;
-                t_row += delta_row;
-                t
-            };
-            if t > limit {
-                return None;
-            }
-            if self.cell(col, row) {
-                return Some(t * self.resolution);
-            }
-        }
-    }
-}
 
 /// Everything a robot can bump into, with a spatial index built once, so
 /// that queries cost O(log n) in the number of obstacles.
@@ -132,6 +19,8 @@ pub struct World {
     circles: Vec<Circle>,
     grids: Vec<Grid>,
     index: Index,
+    /// Per grid, the open space its rays jump through.
+    open: Vec<OpenSpace>,
 }
 
 impl PartialEq for World {
@@ -146,11 +35,13 @@ impl PartialEq for World {
 impl World {
     pub fn new(segments: Vec<Segment>, circles: Vec<Circle>, grids: Vec<Grid>) -> World {
         let index = Index::new(&segments, &circles, &grids);
+        let open = grids.iter().map(OpenSpace::of).collect();
         World {
             segments,
             circles,
             grids,
             index,
+            open,
         }
     }
 
@@ -172,7 +63,8 @@ impl World {
         let grids = self
             .grids
             .iter()
-            .filter_map(|g| g.ray(origin, direction, max));
+            .zip(&self.open)
+            .filter_map(|(g, open)| g.ray_skipping(open, origin, direction, max));
         shapes.into_iter().chain(grids).fold(max, f64::min)
     }
 
