@@ -3,6 +3,17 @@
 
 use super::geometry::{Point, Vector};
 
+/// `x.floor() as i64`, without the call to libm that `floor` is on baseline
+/// x86-64 (a tenth of a map-world step before this).
+fn cell_of(x: f64) -> i64 {
+    let truncated = x as i64;
+    if (truncated as f64) > x {
+        truncated - 1
+    } else {
+        truncated
+    }
+}
+
 /// An occupancy grid: `occupied[row * width + col]`, row 0 at `origin.y`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
@@ -22,10 +33,18 @@ impl Grid {
             && self.occupied[row as usize * self.width + col as usize]
     }
 
+    /// A lower bound on the distance from `p` to the nearest occupied cell,
+    /// from the open-space table (0 when it says nothing).
+    pub(super) fn room_at(&self, open: &OpenSpace, p: &Point) -> f64 {
+        let local = (p - self.origin) / self.resolution;
+        let room = open.at(cell_of(local.x), cell_of(local.y), self);
+        f64::from(room.saturating_sub(1)) * self.resolution
+    }
+
     /// Whether the point lies in an occupied cell.
     pub(super) fn occupied_at(&self, p: &Point) -> bool {
         let local = (p - self.origin) / self.resolution;
-        self.cell(local.x.floor() as i64, local.y.floor() as i64)
+        self.cell(cell_of(local.x), cell_of(local.y))
     }
 
     /// Occupied cells with a free (or outside) 4-neighbour, as (lower-left,
@@ -73,7 +92,7 @@ impl Grid {
         let mut t = 0.0;
         loop {
             let p = local + direction * t;
-            let room = open.at(p.x.floor() as i64, p.y.floor() as i64, self);
+            let room = open.at(cell_of(p.x), cell_of(p.y), self);
             // No occupied cell is closer than `room - 1` cells to any point of this cell.
             if room >= 3 {
                 t += f64::from(room - 1);
@@ -101,7 +120,7 @@ impl Grid {
         limit: f64,
         open: Option<&OpenSpace>,
     ) -> Walk {
-        let (mut col, mut row) = (local.x.floor() as i64, local.y.floor() as i64);
+        let (mut col, mut row) = (cell_of(local.x), cell_of(local.y));
         if self.cell(col, row) {
             return Walk::Hit(t0);
         }

@@ -176,6 +176,20 @@ impl Index {
             .min_by(f64::total_cmp)
     }
 
+    /// The distance from `p` to the nearest segment or circle, if any.
+    pub fn shapes_only_distance(&self, p: &Point) -> Option<f64> {
+        if self.few.is_empty() {
+            self.shapes
+                .nearest_neighbor([p.x, p.y])
+                .map(|i| i.distance(p))
+        } else {
+            self.few
+                .iter()
+                .map(|i| i.distance(p))
+                .min_by(f64::total_cmp)
+        }
+    }
+
     /// The distance from `p` to the nearest obstacle (grid cells included), if any.
     pub fn distance(&self, p: &Point) -> Option<f64> {
         let at = [p.x, p.y];

@@ -145,7 +145,10 @@ pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> 
             let next = truth.advanced(u, omega, h);
             distance += (next.position - truth.position).norm();
             truth = next;
-            if scenario.world.clearance(&truth.position, 10.0) < robot.body_radius_m {
+            if !scenario
+                .world
+                .clear_of(&truth.position, robot.body_radius_m)
+            {
                 hit = true;
                 break;
             }

@@ -68,6 +68,25 @@ impl World {
         shapes.into_iter().chain(grids).fold(max, f64::min)
     }
 
+    /// Whether nothing is within `radius` of `p`: the collision test, with a
+    /// quick answer in a grid's open space before the exact query.
+    pub fn clear_of(&self, p: &Point, radius: f64) -> bool {
+        let grids_clear = self
+            .grids
+            .iter()
+            .zip(&self.open)
+            .all(|(g, open)| g.room_at(open, p) >= radius);
+        if grids_clear
+            && self
+                .index
+                .shapes_only_distance(p)
+                .is_none_or(|d| d >= radius)
+        {
+            return true;
+        }
+        self.clearance(p, radius) >= radius
+    }
+
     /// Distance from `p` to the nearest obstacle (0 inside a grid's occupied
     /// cell), capped at `max`.
     pub fn clearance(&self, p: &Point, max: f64) -> f64 {
