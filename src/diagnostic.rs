@@ -114,6 +114,19 @@ pub enum Problem {
     },
     MissingFusion,
     MissingPriority,
+    /// A statement of one strategy in a fusion of another (`tiebreak` in a blend).
+    NotInStrategy {
+        statement: &'static str,
+        strategy: &'static str,
+    },
+    UnknownCombine {
+        name: String,
+    },
+    UnknownDefuzzifier {
+        name: String,
+    },
+    /// Named fusions but no unnamed (default) one.
+    MissingDefaultFusion,
     RepeatedColumn {
         name: String,
     },
@@ -195,6 +208,18 @@ pub enum Problem {
     },
 }
 
+/// The combine modes of a blend fusion.
+pub const COMBINE_MODES: &[&str] = &["sets", "values"];
+
+/// The defuzzifiers of a blend fusion.
+pub const DEFUZZIFIERS: &[&str] = &[
+    "centroid",
+    "bisector",
+    "mean_of_maximum",
+    "smallest_of_maximum",
+    "largest_of_maximum",
+];
+
 /// The tie-break names the language accepts.
 pub const TIEBREAKS: &[&str] = &["largest", "smallest", "smallest_magnitude", "middle"];
 
@@ -224,6 +249,10 @@ impl Problem {
             MissingTiebreak { .. } => ("E0113", "missing-tiebreak"),
             MissingFusion => ("E0114", "missing-fusion"),
             MissingPriority => ("E0115", "missing-priority"),
+            NotInStrategy { .. } => ("E0121", "statement-not-in-strategy"),
+            UnknownCombine { .. } => ("E0122", "unknown-combine-mode"),
+            UnknownDefuzzifier { .. } => ("E0123", "unknown-defuzzifier"),
+            MissingDefaultFusion => ("E0124", "missing-default-fusion"),
             RepeatedColumn { .. } => ("E0116", "repeated-column"),
             RowCells { .. } => ("E0117", "row-cell-count"),
             StepOnInput { .. } => ("E0118", "step-on-input"),
@@ -394,7 +423,12 @@ impl Problem {
             UnknownStrategy { name } => (
                 format!("unknown fusion strategy `{name}`"),
                 "not a fusion strategy".into(),
-                Some("the strategy is `lexicographic` (eqs. 14-17 of the paper)".into()),
+                Some(
+                    match crate::suggest::closest(name, ["lexicographic", "blend"]) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => "the strategies are `lexicographic` (eqs. 14-17 of the paper) and `blend` (context-dependent blending, Figure 4)".into(),
+                    },
+                ),
             ),
             UnknownTiebreak { name } => (
                 format!("unknown tie-break `{name}`"),
@@ -423,6 +457,46 @@ impl Problem {
                 "the fusion block has no `priority` order".into(),
                 "needs `priority a > b > ...`".into(),
                 Some("list every behaviour, most important first".into()),
+            ),
+            NotInStrategy {
+                statement,
+                strategy,
+            } => (
+                format!("`{statement}` does not belong in a `{strategy}` fusion"),
+                format!("not a setting of `{strategy}`"),
+                Some(match *strategy {
+                    "blend" => "a blend fusion takes `context`, `combine` and `defuzzify`".into(),
+                    _ => "a lexicographic fusion takes `priority`, `tolerance` and `tiebreak`"
+                        .into(),
+                }),
+            ),
+            UnknownCombine { name } => (
+                format!("unknown combine mode `{name}`"),
+                "not a combine mode".into(),
+                Some(
+                    match crate::suggest::closest(name, COMBINE_MODES.iter().copied()) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => "`sets` (combine, then defuzzify) or `values` (defuzzify, then combine)".into(),
+                    },
+                ),
+            ),
+            UnknownDefuzzifier { name } => (
+                format!("unknown defuzzifier `{name}`"),
+                "not a defuzzifier".into(),
+                Some(
+                    match crate::suggest::closest(name, DEFUZZIFIERS.iter().copied()) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "the defuzzifiers are {}",
+                            list(&DEFUZZIFIERS.iter().map(|t| t.to_string()).collect::<Vec<_>>())
+                        ),
+                    },
+                ),
+            ),
+            MissingDefaultFusion => (
+                "the file has named fusions but no default `fusion` block".into(),
+                "a named alternative".into(),
+                Some("add an unnamed `fusion lexicographic { ... }` (or `fusion blend { ... }`): the fusion used unless another is selected".into()),
             ),
             RepeatedColumn { name } => (
                 format!("`{name}` appears twice among the columns"),

@@ -5,7 +5,9 @@
 //! against (and, later, any fast path). It shares only the definitions of the
 //! shapes and of the output grids with the engine.
 
-use crate::ir::{Antecedent, Controller, Fusion, TieBreak, Variable};
+use crate::ir::{
+    Antecedent, Combine, Controller, Defuzzifier, Fusion, MAXIMUM_TOLERANCE, TieBreak, Variable,
+};
 
 /// The decision for `inputs` (in input order), or the name of a NaN input.
 pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, String> {
@@ -33,51 +35,162 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
         .zip(&strengths)
         .map(|(b, h)| h.iter().cloned().fold(0.0, f64::max) >= b.threshold)
         .collect();
-    let Fusion::Lexicographic {
-        priority,
-        tolerance,
-        tiebreaks,
-        ..
-    } = &controller.fusion;
-    let mut decision = Vec::new();
-    for (o, output) in controller.outputs.iter().enumerate() {
-        let points = output.grid_len();
-        // Each term on the grid, once per decision (a cache, not a table: the
-        // tests run this evaluator on 100,000 situations).
-        let sampled: Vec<Vec<f64>> = output
-            .terms
-            .iter()
-            .map(|term| {
-                (0..points)
-                    .map(|j| output.sampled_membership(term, j))
-                    .collect()
-            })
-            .collect();
-        let mut remaining: Vec<usize> = (0..points).collect();
-        for &b in priority {
-            let behaviour = &controller.behaviours[b];
-            if !active[b] || !behaviour.concludes_on(o) || remaining.len() == 1 {
-                continue;
-            }
-            // Eq. (10): the max over the rules of the clipped consequents.
-            let mu = |j: usize| -> f64 {
+    // Each term on each output's grid, once per decision (a cache, not a
+    // table: the tests run this evaluator on 100,000 situations).
+    let sampled: Vec<Vec<Vec<f64>>> = controller
+        .outputs
+        .iter()
+        .map(|output| {
+            output
+                .terms
+                .iter()
+                .map(|term| {
+                    (0..output.grid_len())
+                        .map(|j| output.sampled_membership(term, j))
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    // Eq. (10): behaviour b's set on output o, the max over its rules of the
+    // clipped consequents.
+    let set = |b: usize, o: usize| -> Vec<f64> {
+        let behaviour = &controller.behaviours[b];
+        (0..controller.outputs[o].grid_len())
+            .map(|j| {
                 let mut value = 0.0f64;
                 for (rule, &h) in behaviour.rules.iter().zip(&strengths[b]) {
                     for c in rule.consequents.iter().filter(|c| c.output == o) {
-                        value = value.max(h.min(sampled[c.term][j]));
+                        value = value.max(h.min(sampled[o][c.term][j]));
                     }
                 }
                 value
+            })
+            .collect()
+    };
+    match &controller.fusion {
+        Fusion::Lexicographic {
+            priority,
+            tolerance,
+            tiebreaks,
+            ..
+        } => Ok(controller
+            .outputs
+            .iter()
+            .enumerate()
+            .map(|(o, output)| {
+                let mut remaining: Vec<usize> = (0..output.grid_len()).collect();
+                for &b in priority {
+                    let behaviour = &controller.behaviours[b];
+                    if !active[b] || !behaviour.concludes_on(o) || remaining.len() == 1 {
+                        continue;
+                    }
+                    let values = set(b, o);
+                    let best = remaining.iter().map(|&j| values[j]).fold(0.0, f64::max);
+                    if best > 0.0 {
+                        remaining.retain(|&j| values[j] >= best - tolerance);
+                    }
+                }
+                output.grid_point(pick(output, tiebreaks[o], &remaining))
+            })
+            .collect()),
+        Fusion::Blend {
+            behaviours,
+            contexts,
+            combine,
+            defuzzifiers,
+        } => {
+            // A behaviour below its threshold weighs 0; otherwise its context's truth, or 1.
+            let weight = |b: usize| -> f64 {
+                if !active[b] {
+                    return 0.0;
+                }
+                contexts
+                    .iter()
+                    .find(|c| c.behaviour == b)
+                    .map_or(1.0, |c| truth(&c.condition, controller, &x))
             };
-            let values: Vec<f64> = (0..points).map(mu).collect();
-            let best = remaining.iter().map(|&j| values[j]).fold(0.0, f64::max);
-            if best > 0.0 {
-                remaining.retain(|&j| values[j] >= best - tolerance);
-            }
+            Ok(controller
+                .outputs
+                .iter()
+                .enumerate()
+                .map(|(o, output)| {
+                    let weighted: Vec<(f64, Vec<f64>)> = behaviours
+                        .iter()
+                        .filter(|&&b| controller.behaviours[b].concludes_on(o))
+                        .map(|&b| (weight(b), set(b, o)))
+                        .filter(|(w, mu)| *w > 0.0 && mu.iter().any(|&m| m > 0.0))
+                        .collect();
+                    let value = match combine {
+                        Combine::Sets => {
+                            let combined: Vec<f64> = (0..output.grid_len())
+                                .map(|j| {
+                                    weighted
+                                        .iter()
+                                        .map(|(w, mu)| w.min(mu[j]))
+                                        .fold(0.0, f64::max)
+                                })
+                                .collect();
+                            defuzzify(output, defuzzifiers[o], &combined)
+                        }
+                        Combine::Values => {
+                            let (mut sum, mut total) = (0.0, 0.0);
+                            for (w, mu) in &weighted {
+                                if let Some(v) = defuzzify(output, defuzzifiers[o], mu) {
+                                    sum += w * v;
+                                    total += w;
+                                }
+                            }
+                            (total > 0.0).then(|| sum / total)
+                        }
+                    };
+                    value.unwrap_or_else(|| nearest_zero(output))
+                })
+                .collect())
         }
-        decision.push(output.grid_point(pick(output, tiebreaks[o], &remaining)));
     }
-    Ok(decision)
+}
+
+/// A set over the output's grid as one value, `None` when it is zero everywhere.
+fn defuzzify(output: &Variable, method: Defuzzifier, mu: &[f64]) -> Option<f64> {
+    let y = |j: usize| output.grid_point(j);
+    let mass: f64 = mu.iter().sum();
+    if mass <= 0.0 {
+        return None;
+    }
+    let height = mu.iter().cloned().fold(0.0, f64::max);
+    let maximisers: Vec<usize> = (0..mu.len())
+        .filter(|&j| mu[j] >= height - MAXIMUM_TOLERANCE)
+        .collect();
+    Some(match method {
+        Defuzzifier::Centroid => {
+            let moment: f64 = mu.iter().enumerate().map(|(j, m)| y(j) * m).sum();
+            moment / mass
+        }
+        Defuzzifier::Bisector => {
+            let mut cumulative = 0.0;
+            let half = (0..mu.len())
+                .find(|&j| {
+                    cumulative += mu[j];
+                    cumulative >= mass / 2.0
+                })
+                .unwrap_or(mu.len() - 1);
+            y(half)
+        }
+        Defuzzifier::MeanOfMaximum => {
+            maximisers.iter().map(|&j| y(j)).sum::<f64>() / maximisers.len() as f64
+        }
+        Defuzzifier::SmallestOfMaximum => y(maximisers[0]),
+        Defuzzifier::LargestOfMaximum => y(maximisers[maximisers.len() - 1]),
+    })
+}
+
+/// The grid point nearest to 0; on a tie the smaller one.
+fn nearest_zero(output: &Variable) -> f64 {
+    (0..output.grid_len())
+        .map(|j| output.grid_point(j))
+        .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+        .unwrap_or(0.0)
 }
 
 fn truth(antecedent: &Antecedent, controller: &Controller, x: &[f64]) -> f64 {

@@ -61,19 +61,25 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
             }
         }
     }
-    let Fusion::Lexicographic {
-        tolerance,
-        tolerance_span,
-        ..
-    } = &controller.fusion;
-    if tolerance.is_finite() && !(0.0..=1.0).contains(tolerance) {
-        diagnostics.push(
-            Problem::OutOfUnitRange {
-                setting: "tolerance",
-                value: *tolerance,
-            }
-            .at(*tolerance_span),
-        );
+    let fusions = std::iter::once(&controller.fusion)
+        .chain(controller.alternatives.iter().map(|a| &a.fusion));
+    for fusion in fusions {
+        if let Fusion::Lexicographic {
+            tolerance,
+            tolerance_span,
+            ..
+        } = fusion
+            && tolerance.is_finite()
+            && !(0.0..=1.0).contains(tolerance)
+        {
+            diagnostics.push(
+                Problem::OutOfUnitRange {
+                    setting: "tolerance",
+                    value: *tolerance,
+                }
+                .at(*tolerance_span),
+            );
+        }
     }
     diagnostics
 }

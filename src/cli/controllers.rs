@@ -1,5 +1,6 @@
 //! What `--controller` and `--controllers` name: a rule file, a controller
-//! named in `rules/controllers.toml` (a rule file with behaviours left out),
+//! named in `rules/controllers.toml` (a rule file with one of its named
+//! fusions selected and behaviours left out),
 //! or a built-in baseline.
 
 use super::files::{read_source, report};
@@ -22,6 +23,9 @@ struct Named {
     rules: String,
     #[serde(default)]
     disable: Vec<String>,
+    /// One of the rule file's named fusions, instead of its default.
+    #[serde(default)]
+    fusion: Option<String>,
     #[serde(default)]
     #[allow(dead_code)] // documentation for the reader of the file
     description: Option<String>,
@@ -71,7 +75,7 @@ fn named() -> Result<BTreeMap<String, Named>, u8> {
         let at = error.span().map(|r| Span::new(r.start, r.end)).unwrap_or_default();
         let problem = Problem::ControllersInvalid {
             message: error.message().to_string(),
-            help: "each entry is `[NAME]` with `rules = \"FILE.bbfm\"` and optionally `disable = [\"behaviour\", ...]` and `description`".into(),
+            help: "each entry is `[NAME]` with `rules = \"FILE.bbfm\"` and optionally `disable = [\"behaviour\", ...]`, `fusion = \"NAME\"` and `description`".into(),
         };
         report(&source, &[problem.at(at)]);
         INPUT_ERRORS
@@ -86,9 +90,16 @@ pub fn known_names() -> Result<Vec<String>, u8> {
     Ok(names)
 }
 
-/// A rule file as a controller, with `disable` behaviours left out.
-fn fuzzy(path: &Path, disable: &[String]) -> Result<SimController, u8> {
+/// A rule file as a controller, with its named fusion `fusion` (if any)
+/// active and the `disable` behaviours left out.
+fn fuzzy(path: &Path, fusion: Option<&str>, disable: &[String]) -> Result<SimController, u8> {
     let (_, mut ir, _) = super::files::load(path)?;
+    if let Some(name) = fusion
+        && let Err(message) = ir.select_fusion(name)
+    {
+        errln!("error: {}: {message}", path.display());
+        return Err(INPUT_ERRORS);
+    }
     for name in disable {
         if let Err(message) = ir.disable_behaviour(name) {
             errln!("error: {}: {message}", path.display());
@@ -119,7 +130,7 @@ pub fn resolve(spec: &str) -> Result<Resolved, u8> {
             .unwrap_or_else(|| spec.to_string());
         return Ok(Resolved {
             name,
-            controller: fuzzy(&path, &[])?,
+            controller: fuzzy(&path, None, &[])?,
             rules: Some(path),
         });
     }
@@ -129,7 +140,7 @@ pub fn resolve(spec: &str) -> Result<Resolved, u8> {
         let rules = folder.join(&entry.rules);
         return Ok(Resolved {
             name: spec.to_string(),
-            controller: fuzzy(&rules, &entry.disable)?,
+            controller: fuzzy(&rules, entry.fusion.as_deref(), &entry.disable)?,
             rules: Some(rules),
         });
     }

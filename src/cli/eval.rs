@@ -3,7 +3,8 @@
 
 use super::files::{format_value, load, read_source, report};
 use super::{INPUT_ERRORS, OK, USAGE};
-use crate::engine::{Engine, StageOutcome, Trace};
+use crate::compile::Combine;
+use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -23,12 +24,25 @@ pub struct EvalArgs {
     /// Show rule strengths, behaviour sets and every fusion stage.
     #[arg(long)]
     trace: bool,
+    /// Decide with the file's named fusion NAME (`fusion NAME: ...`) instead of its default.
+    #[arg(long, value_name = "NAME")]
+    fusion: Option<String>,
 }
 
 pub fn run(args: &EvalArgs) -> u8 {
-    let (_, _, tables) = match load(&args.file) {
+    let (_, mut controller, tables) = match load(&args.file) {
         Ok(loaded) => loaded,
         Err(code) => return code,
+    };
+    let tables = match &args.fusion {
+        None => tables,
+        Some(name) => match controller.select_fusion(name) {
+            Ok(()) => crate::compile::compile(&controller),
+            Err(message) => {
+                errln!("error: {}: {message}", args.file.display());
+                return USAGE;
+            }
+        },
     };
     let mut engine = Engine::new(tables);
     match &args.csv {
@@ -182,6 +196,10 @@ fn describe(trace: &Trace) -> String {
     }
     for output in &trace.outputs {
         let _ = writeln!(out, "fusion of {}:", output.name);
+        if let Some(blend) = &output.blend {
+            write_blend(&mut out, trace, blend, output.value);
+            continue;
+        }
         for stage in &output.stages {
             let name = &trace.behaviours[stage.behaviour].name;
             let what = match stage.outcome {
@@ -227,6 +245,50 @@ fn describe(trace: &Trace) -> String {
         );
     }
     out
+}
+
+/// A blend's weights, each behaviour's part and the value, for `--trace`.
+fn write_blend(out: &mut String, trace: &Trace, blend: &BlendTrace, value: f64) {
+    for share in &blend.shares {
+        let name = &trace.behaviours[share.behaviour].name;
+        let context = match share.context {
+            Some(truth) => format!("context {}", format_value(truth)),
+            None => "no context".into(),
+        };
+        let part = match (share.contributed, share.value) {
+            (false, _) => "does not contribute".to_string(),
+            (true, Some(v)) => format!("contributes {}", format_value(v)),
+            (true, None) => "contributes its set, clipped at its weight".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "  {name}: {context}, weight {}: {part}",
+            format_value(share.weight)
+        );
+    }
+    let how = match blend.combine {
+        Combine::Sets => {
+            let height = blend.combined.iter().flatten().cloned().fold(0.0, f64::max);
+            format!(
+                "max-min of the weighted sets (height {}), then {}",
+                format_value(height),
+                blend.defuzzifier.name()
+            )
+        }
+        Combine::Values => format!(
+            "{} of each set, then the weighted mean",
+            blend.defuzzifier.name()
+        ),
+    };
+    if blend.nothing_fired {
+        let _ = writeln!(
+            out,
+            "  {how}: nothing fired, the grid point nearest to 0: {}",
+            format_value(value)
+        );
+    } else {
+        let _ = writeln!(out, "  {how}: {}", format_value(value));
+    }
 }
 
 fn run_csv(engine: &mut Engine, path: &Path) -> u8 {

@@ -10,10 +10,10 @@ use crate::ir::{self, Antecedent, Controller, Fusion};
 use crate::membership::Shape;
 use serde::Serialize;
 
-pub use crate::ir::TieBreak;
+pub use crate::ir::{Combine, Defuzzifier, MAXIMUM_TOLERANCE, TieBreak};
 
 /// Bumped whenever the serialised tables change incompatibly.
-pub const TABLES_VERSION: u32 = 1;
+pub const TABLES_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Tables {
@@ -23,9 +23,25 @@ pub struct Tables {
     pub input_terms: Vec<Shape>,
     pub outputs: Vec<Output>,
     pub behaviours: Vec<Behaviour>,
-    /// Behaviour indices, most important first.
+    /// The behaviours that take part in the fusion: most important first for
+    /// a lexicographic fusion, in file order for a blend.
     pub priority: Vec<usize>,
+    /// The lexicographic tolerance (0 for a blend).
     pub tolerance: f64,
+    /// The blend fusion, when the active fusion is one; `None` for lexicographic.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub blend: Option<Blend>,
+}
+
+/// A blend fusion's tables (the formulas are in `ir::blend`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Blend {
+    /// Per behaviour, in behaviour order: its context over the flat
+    /// input-term list, `None` for weight 1.
+    pub contexts: Vec<Option<Condition>>,
+    pub combine: Combine,
+    /// One per output, in output order.
+    pub defuzzifiers: Vec<Defuzzifier>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -53,6 +69,7 @@ pub struct Output {
     pub shapes: Vec<Shape>,
     /// `samples[term][j]`: the membership of grid point `j` in the term.
     pub samples: Vec<Vec<f64>>,
+    /// The lexicographic tie-break (`largest`, unused, under a blend).
     pub tiebreak: TieBreak,
 }
 
@@ -123,16 +140,23 @@ pub fn compile(controller: &Controller) -> Tables {
             }
         })
         .collect();
-    let Fusion::Lexicographic {
-        priority,
-        tolerance,
-        tiebreaks,
-        ..
-    } = &controller.fusion;
+    let (priority, tolerance, tiebreaks) = match &controller.fusion {
+        Fusion::Lexicographic {
+            priority,
+            tolerance,
+            tiebreaks,
+            ..
+        } => (priority.clone(), *tolerance, tiebreaks.clone()),
+        Fusion::Blend { behaviours, .. } => (
+            behaviours.clone(),
+            0.0,
+            vec![TieBreak::Largest; controller.outputs.len()],
+        ),
+    };
     let outputs = controller
         .outputs
         .iter()
-        .zip(tiebreaks)
+        .zip(&tiebreaks)
         .map(|(v, tiebreak)| output(v, *tiebreak))
         .collect();
     let term_offset = |input: usize| -> usize {
@@ -146,14 +170,33 @@ pub fn compile(controller: &Controller) -> Tables {
         .iter()
         .map(|b| behaviour(b, controller.outputs.len(), &term_offset))
         .collect();
+    let blend = match &controller.fusion {
+        Fusion::Lexicographic { .. } => None,
+        Fusion::Blend {
+            contexts,
+            combine,
+            defuzzifiers,
+            ..
+        } => Some(Blend {
+            contexts: (0..controller.behaviours.len())
+                .map(|b| {
+                    let context = contexts.iter().find(|c| c.behaviour == b)?;
+                    Some(condition(&context.condition, &term_offset))
+                })
+                .collect(),
+            combine: *combine,
+            defuzzifiers: defuzzifiers.clone(),
+        }),
+    };
     Tables {
         version: TABLES_VERSION,
         inputs,
         input_terms,
         outputs,
         behaviours,
-        priority: priority.clone(),
-        tolerance: *tolerance,
+        priority,
+        tolerance,
+        blend,
     }
 }
 
@@ -187,12 +230,7 @@ fn behaviour(b: &ir::Behaviour, outputs: usize, term_offset: &dyn Fn(usize) -> u
         .map(|r| Rule {
             label: r.label.clone(),
             weight: r.weight,
-            condition: match r.antecedent.as_conjunction() {
-                Some(pairs) => {
-                    Condition::AllOf(pairs.iter().map(|(i, t)| term_offset(*i) + t).collect())
-                }
-                None => Condition::Expression(node(&r.antecedent, term_offset)),
-            },
+            condition: condition(&r.antecedent, term_offset),
         })
         .collect();
     let output_rules = (0..outputs)
@@ -217,6 +255,13 @@ fn behaviour(b: &ir::Behaviour, outputs: usize, term_offset: &dyn Fn(usize) -> u
         threshold: b.threshold,
         rules,
         outputs: output_rules,
+    }
+}
+
+fn condition(antecedent: &Antecedent, term_offset: &dyn Fn(usize) -> usize) -> Condition {
+    match antecedent.as_conjunction() {
+        Some(pairs) => Condition::AllOf(pairs.iter().map(|(i, t)| term_offset(*i) + t).collect()),
+        None => Condition::Expression(node(antecedent, term_offset)),
     }
 }
 

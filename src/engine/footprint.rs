@@ -11,8 +11,12 @@ use super::range_fusion::FastOutput;
 use crate::compile::{Condition, Node, Tables};
 use std::mem::size_of;
 
-/// `None` when some output takes the dense pass, whose tables are the dense samples.
+/// `None` when some output takes the dense pass (or the fusion is a blend),
+/// whose tables are the dense samples.
 pub fn decision_table_bytes(tables: &Tables, fast: &[Option<FastOutput>]) -> Option<usize> {
+    if tables.blend.is_some() {
+        return None; // a blend always takes the dense pass
+    }
     let mut bytes = size_of::<Tables>() + size_of_val(fast);
     for output in fast {
         bytes += output.as_ref()?.heap_bytes();

@@ -5,11 +5,15 @@
 //! `Engine::decide` allocates nothing: every buffer lives in the engine and is
 //! sized when it is built. `Engine::decide_traced` also returns a [`Trace`].
 //!
-//! Two paths give the same decisions. The dense pass (`fusion`) builds every
+//! A blend fusion (`blend`) takes the dense pass: every behaviour's
+//! aggregated set, weighted and combined, then defuzzified.
+//!
+//! Two paths give the same lexicographic decisions. The dense pass (`fusion`) builds every
 //! behaviour's aggregated set on the whole grid; it is the reference, and the
 //! trace uses it. The fast path (`range_fusion`) works on index ranges found
 //! from unimodal term tables (`unimodal`) and never builds the sets.
 
+mod blend;
 mod footprint;
 mod fusion;
 mod range_fusion;
@@ -17,8 +21,12 @@ mod ranges;
 mod trace;
 mod unimodal;
 
+pub use blend::defuzzify;
 pub use fusion::select;
-pub use trace::{BehaviourTrace, InputTrace, OutputTrace, RuleTrace, Stage, StageOutcome, Trace};
+pub use trace::{
+    BehaviourTrace, BlendShare, BlendTrace, InputTrace, OutputTrace, RuleTrace, Stage,
+    StageOutcome, Trace,
+};
 
 use crate::compile::Tables;
 use range_fusion::{FastOutput, Objective, Scratch};
@@ -66,8 +74,14 @@ pub struct Engine {
     scratch: Scratch,
     decision: Vec<f64>,
     /// Per output, bit k set when the k-th behaviour in priority order
-    /// narrowed its set in the last decision.
+    /// narrowed its set in the last decision (blend: contributed to it).
     narrowed: Vec<u64>,
+    /// Blend only: each behaviour's weight in the last decision.
+    weights: Vec<f64>,
+    /// Blend only: the combined set, sized for the widest grid.
+    combined: Vec<f64>,
+    /// Per output, the grid index nearest to 0 (a blend's output when nothing fires).
+    zero_index: Vec<usize>,
 }
 
 impl Engine {
@@ -107,6 +121,13 @@ impl Engine {
             remaining: Vec::with_capacity(widest),
             decision: vec![0.0; outputs],
             narrowed: vec![0; outputs],
+            weights: vec![0.0; tables.behaviours.len()],
+            combined: vec![0.0; widest],
+            zero_index: tables
+                .outputs
+                .iter()
+                .map(|o| blend::nearest_zero(&o.grid))
+                .collect(),
             tables,
         }
     }
@@ -118,6 +139,10 @@ impl Engine {
     /// One decision: the value of every output, in output order.
     pub fn decide(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
         self.fire(inputs)?;
+        if self.tables.blend.is_some() {
+            self.decide_blend();
+            return Ok(&self.decision);
+        }
         for output in 0..self.tables.outputs.len() {
             // The choice of path: an output whose concluded terms all have
             // unimodal tables (checked when the engine was built) is decided on
@@ -137,6 +162,10 @@ impl Engine {
     /// path (tests and benchmarks).
     pub fn decide_dense(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
         self.fire(inputs)?;
+        if self.tables.blend.is_some() {
+            self.decide_blend();
+            return Ok(&self.decision);
+        }
         for output in 0..self.tables.outputs.len() {
             self.aggregate_output(output, false);
             (self.decision[output], self.narrowed[output]) = self.fuse(output, None);
@@ -144,9 +173,18 @@ impl Engine {
         Ok(&self.decision)
     }
 
-    /// Whether `output` takes the fast path in `decide`.
+    /// A blend decision on the sets of the active behaviours.
+    fn decide_blend(&mut self) {
+        self.blend_weights();
+        for output in 0..self.tables.outputs.len() {
+            self.aggregate_output(output, true);
+            (self.decision[output], self.narrowed[output]) = self.fuse_blend(output, None);
+        }
+    }
+
+    /// Whether `output` takes the fast path in `decide` (never under a blend).
     pub fn is_fast(&self, output: usize) -> bool {
-        self.fast[output].is_some()
+        self.fast[output].is_some() && self.tables.blend.is_none()
     }
 
     /// Bytes of what `decide` reads on the fast path for every output (see
@@ -156,7 +194,8 @@ impl Engine {
     }
 
     /// For the last decision: whether the behaviour at `position` in the
-    /// priority order narrowed the set of any output.
+    /// priority order narrowed the set of any output (under a blend: had a
+    /// weight above 0 and a set that was not all zero).
     pub fn narrowed_any(&self, position: usize) -> bool {
         let bit = 1u64.checked_shl(position as u32).unwrap_or(0);
         self.narrowed.iter().any(|mask| mask & bit != 0)
@@ -174,13 +213,22 @@ impl Engine {
         for output in 0..self.tables.outputs.len() {
             self.aggregate_output(output, false);
         }
+        let blend = self.tables.blend.is_some();
+        if blend {
+            self.blend_weights();
+        }
         let mut outputs = Vec::with_capacity(self.tables.outputs.len());
         for output in 0..self.tables.outputs.len() {
             let mut stages = Vec::new();
-            let (value, narrowed) = self.fuse(output, Some(&mut stages));
+            let mut blended = None;
+            let (value, narrowed) = if blend {
+                self.fuse_blend(output, Some(&mut blended))
+            } else {
+                self.fuse(output, Some(&mut stages))
+            };
             self.decision[output] = value;
             self.narrowed[output] = narrowed;
-            outputs.push((value, stages));
+            outputs.push((value, stages, blended));
         }
         Ok(trace::build(self, inputs, outputs))
     }

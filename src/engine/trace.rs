@@ -1,5 +1,6 @@
 //! What a decision did, for `--trace` and for tests: inputs as used, every
-//! rule's strength, every behaviour's output sets, and every lexicographic stage.
+//! rule's strength, every behaviour's output sets, and every lexicographic
+//! stage or the blend's weights and values.
 
 use super::Engine;
 use serde::Serialize;
@@ -42,7 +43,39 @@ pub struct OutputTrace {
     pub name: String,
     pub value: f64,
     pub tiebreak: crate::compile::TieBreak,
+    /// The lexicographic stages (empty under a blend).
     pub stages: Vec<Stage>,
+    /// The blend, when the fusion is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub blend: Option<BlendTrace>,
+}
+
+/// How a blend fusion decided one output.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BlendTrace {
+    pub combine: crate::compile::Combine,
+    pub defuzzifier: crate::compile::Defuzzifier,
+    /// One per behaviour taking part, in `Tables::priority` order.
+    pub shares: Vec<BlendShare>,
+    /// `combine sets`: the combined set max_b min(w_b, mu_b) over the grid.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub combined: Option<Vec<f64>>,
+    /// Every weighted set was zero: the value is the grid point nearest to 0.
+    pub nothing_fired: bool,
+}
+
+/// One behaviour's part in a blend.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BlendShare {
+    pub behaviour: usize,
+    /// The truth of its context; `None` without one (weight 1).
+    pub context: Option<f64>,
+    /// 0 below its threshold, else the context's truth (or 1).
+    pub weight: f64,
+    /// Its weight was above 0 and its set not all zero.
+    pub contributed: bool,
+    /// `combine values`: its set's defuzzified value, when it contributed.
+    pub value: Option<f64>,
 }
 
 /// One step of the lexicographic selection.
@@ -100,7 +133,10 @@ impl Stage {
     }
 }
 
-pub(super) fn build(engine: &Engine, given: &[f64], outputs: Vec<(f64, Vec<Stage>)>) -> Trace {
+/// A decided output: its value, its lexicographic stages, its blend.
+pub(super) type Decided = (f64, Vec<Stage>, Option<BlendTrace>);
+
+pub(super) fn build(engine: &Engine, given: &[f64], outputs: Vec<Decided>) -> Trace {
     let tables = &*engine.tables;
     let inputs = tables
         .inputs
@@ -149,11 +185,12 @@ pub(super) fn build(engine: &Engine, given: &[f64], outputs: Vec<(f64, Vec<Stage
         .outputs
         .iter()
         .zip(outputs)
-        .map(|(output, (value, stages))| OutputTrace {
+        .map(|(output, (value, stages, blend))| OutputTrace {
             name: output.name.clone(),
             value,
             tiebreak: output.tiebreak,
             stages,
+            blend,
         })
         .collect();
     Trace {

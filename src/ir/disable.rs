@@ -4,8 +4,9 @@
 use super::{Controller, Fusion};
 
 impl Controller {
-    /// Removes the behaviour `name` from the fusion, so it no longer takes
-    /// part in any decision. Its rules stay in the IR (and are still checked).
+    /// Removes the behaviour `name` from every fusion (the active one and the
+    /// alternatives), so it no longer takes part in any decision, whichever
+    /// fusion is selected. Its rules stay in the IR (and are still checked).
     pub fn disable_behaviour(&mut self, name: &str) -> Result<(), String> {
         let Some(index) = self.behaviours.iter().position(|b| b.name == name) else {
             let known: Vec<&str> = self.behaviours.iter().map(|b| b.name.as_str()).collect();
@@ -14,8 +15,13 @@ impl Controller {
                 known.join(", ")
             ));
         };
-        match &mut self.fusion {
-            Fusion::Lexicographic { priority, .. } => priority.retain(|&b| b != index),
+        let fusions = std::iter::once(&mut self.fusion)
+            .chain(self.alternatives.iter_mut().map(|a| &mut a.fusion));
+        for fusion in fusions {
+            match fusion {
+                Fusion::Lexicographic { priority, .. } => priority.retain(|&b| b != index),
+                Fusion::Blend { behaviours, .. } => behaviours.retain(|&b| b != index),
+            }
         }
         Ok(())
     }

@@ -150,29 +150,37 @@ impl Lowering {
             }
         }
 
-        let fusions: Vec<&ast::Fusion> = file
+        let (defaults, named): (Vec<&ast::Fusion>, Vec<&ast::Fusion>) = file
             .items
             .iter()
             .filter_map(|item| match item {
                 ast::Item::Fusion(f) => Some(f),
                 _ => None,
             })
-            .collect();
-        for extra in fusions.iter().skip(1) {
+            .partition(|f| f.label.is_none());
+        for extra in defaults.iter().skip(1) {
             self.error(
                 Problem::Duplicate {
                     what: "fusion block",
                     name: extra.strategy.text.clone(),
                 }
                 .at(extra.strategy.span)
-                .with_note(fusions[0].strategy.span, "first defined here"),
+                .with_note(defaults[0].strategy.span, "first defined here"),
             );
         }
-        let fusion = match fusions.first() {
-            Some(f) => self.fusion(f, &behaviours, &outputs),
+        let fusion = match defaults.first() {
+            Some(f) => self.fusion(f, &behaviours, &inputs, &outputs),
             None => {
-                if let Some(first) = behaviour_spans.first().filter(|_| !broken_fusion) {
-                    self.error(Problem::MissingFusion.at(*first));
+                match named.first().and_then(|f| f.label.as_ref()) {
+                    Some(label) if !broken_fusion => {
+                        self.error(Problem::MissingDefaultFusion.at(label.span))
+                    }
+                    None if !broken_fusion => {
+                        if let Some(first) = behaviour_spans.first() {
+                            self.error(Problem::MissingFusion.at(*first));
+                        }
+                    }
+                    _ => {}
                 }
                 Fusion::Lexicographic {
                     priority: (0..behaviours.len()).collect(),
@@ -182,6 +190,19 @@ impl Lowering {
                 }
             }
         };
+        let mut fusion_names = Seen::new("fusion");
+        let mut alternatives = Vec::new();
+        for f in named {
+            let label = f.label.as_ref().expect("partitioned on the label");
+            let fusion = self.fusion(f, &behaviours, &inputs, &outputs);
+            if fusion_names.insert(label, &mut self.diagnostics) {
+                alternatives.push(NamedFusion {
+                    name: label.text.clone(),
+                    fusion,
+                    span: label.span,
+                });
+            }
+        }
 
         Controller {
             version: IR_VERSION,
@@ -189,6 +210,8 @@ impl Lowering {
             outputs,
             behaviours,
             fusion,
+            alternatives,
+            selected: None,
         }
     }
 
@@ -713,16 +736,51 @@ impl Lowering {
         &mut self,
         fusion: &ast::Fusion,
         behaviours: &[Behaviour],
+        inputs: &[Variable],
         outputs: &[Variable],
     ) -> Fusion {
-        if fusion.strategy.text != "lexicographic" {
+        match fusion.strategy.text.as_str() {
+            "lexicographic" => self.lexicographic(fusion, behaviours, outputs, true),
+            "blend" => self.blend(fusion, behaviours, inputs, outputs),
+            _ => {
+                self.error(
+                    Problem::UnknownStrategy {
+                        name: fusion.strategy.text.clone(),
+                    }
+                    .at(fusion.strategy.span),
+                );
+                // Lowered as lexicographic so that its names are still checked;
+                // statements of the other strategy are not reported on top.
+                self.lexicographic(fusion, behaviours, outputs, false)
+            }
+        }
+    }
+
+    /// A statement that does not belong to `strategy`, reported when `report`.
+    fn not_in_strategy(
+        &mut self,
+        statement: &ast::FusionStatement,
+        strategy: &'static str,
+        report: bool,
+    ) {
+        if report {
             self.error(
-                Problem::UnknownStrategy {
-                    name: fusion.strategy.text.clone(),
+                Problem::NotInStrategy {
+                    statement: statement.keyword(),
+                    strategy,
                 }
-                .at(fusion.strategy.span),
+                .at(statement.span()),
             );
         }
+    }
+
+    fn lexicographic(
+        &mut self,
+        fusion: &ast::Fusion,
+        behaviours: &[Behaviour],
+        outputs: &[Variable],
+        known_strategy: bool,
+    ) -> Fusion {
         let mut priority: Option<Vec<usize>> = None;
         let mut tolerance = 0.0;
         let mut tolerance_span = fusion.strategy.span;
@@ -791,6 +849,7 @@ impl Lowering {
                         ),
                     }
                 }
+                other => self.not_in_strategy(other, "lexicographic", known_strategy),
             }
         }
         let priority = priority.unwrap_or_else(|| {
@@ -817,6 +876,119 @@ impl Lowering {
                 .map(|t| t.unwrap_or(TieBreak::Largest))
                 .collect(),
             tolerance_span,
+        }
+    }
+
+    fn blend(
+        &mut self,
+        fusion: &ast::Fusion,
+        behaviours: &[Behaviour],
+        inputs: &[Variable],
+        outputs: &[Variable],
+    ) -> Fusion {
+        let mut contexts: Vec<Context> = Vec::new();
+        let mut combine = None;
+        let mut defuzzifiers: Vec<Option<Defuzzifier>> = vec![None; outputs.len()];
+        let mut defuzzify_seen = vec![false; outputs.len()];
+        let mut context_seen: HashSet<&str> = HashSet::new();
+        for statement in &fusion.statements {
+            match statement {
+                ast::FusionStatement::Context {
+                    behaviour,
+                    condition,
+                    span,
+                } => {
+                    let index = behaviours.iter().position(|b| b.name == behaviour.text);
+                    if !context_seen.insert(&behaviour.text) {
+                        self.error(Problem::RepeatedSetting { setting: "context" }.at(*span));
+                        continue;
+                    }
+                    self.current_rule = None;
+                    let condition = self.expr(condition, inputs, outputs);
+                    let Some(index) = index else {
+                        if !self.is_broken("behaviour", &behaviour.text) {
+                            self.error(
+                                Problem::UnknownBehaviour {
+                                    name: behaviour.text.clone(),
+                                    known: behaviours.iter().map(|b| b.name.clone()).collect(),
+                                }
+                                .at(behaviour.span),
+                            );
+                        }
+                        continue;
+                    };
+                    if let Some(condition) = condition {
+                        contexts.push(Context {
+                            behaviour: index,
+                            condition,
+                            span: *span,
+                        });
+                    }
+                }
+                ast::FusionStatement::Combine { mode, span } => {
+                    if combine.is_some() {
+                        self.error(Problem::RepeatedSetting { setting: "combine" }.at(*span));
+                        continue;
+                    }
+                    combine = Some(Combine::from_name(&mode.text).unwrap_or_else(|| {
+                        self.error(
+                            Problem::UnknownCombine {
+                                name: mode.text.clone(),
+                            }
+                            .at(mode.span),
+                        );
+                        Combine::default()
+                    }));
+                }
+                ast::FusionStatement::Defuzzify {
+                    output,
+                    method,
+                    span,
+                } => {
+                    let Some(index) = outputs.iter().position(|v| v.name == output.text) else {
+                        if !self.is_broken("output", &output.text) {
+                            self.error(
+                                Problem::UnknownVariable {
+                                    name: output.text.clone(),
+                                    role: "output",
+                                    known: outputs.iter().map(|v| v.name.clone()).collect(),
+                                }
+                                .at(output.span),
+                            );
+                        }
+                        continue;
+                    };
+                    if defuzzify_seen[index] {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "defuzzify",
+                            }
+                            .at(*span),
+                        );
+                        continue;
+                    }
+                    defuzzify_seen[index] = true;
+                    match Defuzzifier::from_name(&method.text) {
+                        Some(d) => defuzzifiers[index] = Some(d),
+                        None => self.error(
+                            Problem::UnknownDefuzzifier {
+                                name: method.text.clone(),
+                            }
+                            .at(method.span),
+                        ),
+                    }
+                }
+                other => self.not_in_strategy(other, "blend", true),
+            }
+        }
+        Fusion::Blend {
+            behaviours: (0..behaviours.len()).collect(),
+            contexts,
+            combine: combine.unwrap_or_default(),
+            defuzzifiers: defuzzifiers
+                .into_iter()
+                .map(Option::unwrap_or_default)
+                .collect(),
         }
     }
 

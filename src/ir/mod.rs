@@ -5,9 +5,12 @@
 //! evaluator, importers and exporters). It knows nothing of pest; `lower` builds
 //! it from the syntax tree. Spans are kept for diagnostics but not serialised.
 
+mod blend;
 mod disable;
 mod lower;
+mod select;
 
+pub use blend::{Combine, Context, Defuzzifier, MAXIMUM_TOLERANCE, NamedFusion};
 pub use lower::lower;
 
 use crate::membership::Shape;
@@ -15,7 +18,7 @@ use crate::source::Span;
 use serde::{Deserialize, Serialize};
 
 /// Bumped whenever the serialised form changes incompatibly.
-pub const IR_VERSION: u32 = 1;
+pub const IR_VERSION: u32 = 2;
 
 /// A whole controller: variables, behaviours and how their outputs are fused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -24,7 +27,15 @@ pub struct Controller {
     pub inputs: Vec<Variable>,
     pub outputs: Vec<Variable>,
     pub behaviours: Vec<Behaviour>,
+    /// The active fusion: the file's default (its one unnamed `fusion`
+    /// block) unless `select_fusion` made an alternative active.
     pub fusion: Fusion,
+    /// The named alternatives (`fusion NAME: STRATEGY { ... }`), in file order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub alternatives: Vec<NamedFusion>,
+    /// The alternative that `fusion` is a copy of; `None` for the default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub selected: Option<String>,
 }
 
 /// An input or output variable with its universe and linguistic terms.
@@ -202,6 +213,36 @@ pub enum Fusion {
         #[serde(skip)]
         tolerance_span: Span,
     },
+    /// Context-dependent blending (Saffiotti) and the two fuzzy fusions of
+    /// the paper's Figure 4; the formulas are in `ir::blend`.
+    Blend {
+        /// Behaviour indices that take part, in file order.
+        behaviours: Vec<usize>,
+        /// The meta-rules; a behaviour without one has weight 1.
+        contexts: Vec<Context>,
+        combine: Combine,
+        /// One per output, in output order.
+        defuzzifiers: Vec<Defuzzifier>,
+    },
+}
+
+impl Fusion {
+    /// The behaviours that take part: the priority order of a lexicographic
+    /// fusion, the blended behaviours of a blend.
+    pub fn participants(&self) -> &[usize] {
+        match self {
+            Fusion::Lexicographic { priority, .. } => priority,
+            Fusion::Blend { behaviours, .. } => behaviours,
+        }
+    }
+
+    /// The strategy's name as the language writes it.
+    pub fn strategy(&self) -> &'static str {
+        match self {
+            Fusion::Lexicographic { .. } => "lexicographic",
+            Fusion::Blend { .. } => "blend",
+        }
+    }
 }
 
 /// How one value is picked from the set left after every behaviour.

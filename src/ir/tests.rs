@@ -51,7 +51,10 @@ fn lowers_names_to_indices() {
         tolerance,
         tiebreaks,
         ..
-    } = &c.fusion;
+    } = &c.fusion
+    else {
+        panic!("a lexicographic fusion: {:?}", c.fusion)
+    };
     assert_eq!(
         (priority.as_slice(), *tolerance, tiebreaks.as_slice()),
         (&[0][..], 0.01, &[TieBreak::Largest][..])

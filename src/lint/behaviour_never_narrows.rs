@@ -8,7 +8,7 @@ pub const LINT: Lint = Lint {
     name: "behaviour-never-narrows",
     default: Level::Warn,
     summary: "a behaviour that can never be active, or never narrow the fusion set",
-    doc: "What it does: computes the strongest any rule of a behaviour can fire (as `dead-rule` does) and the highest its output sets can reach (that strength, capped by the consequent term's maximum on the grid). Reports a behaviour whose threshold is above its strongest possible rule (never active), and one whose highest possible membership is within the fusion tolerance of 0 (the lexicographic stage keeps every point within the tolerance of its maximum, so it keeps everything).
+    doc: "What it does: computes the strongest any rule of a behaviour can fire (as `dead-rule` does) and the highest its output sets can reach (that strength, capped by the consequent term's maximum on the grid). Reports a behaviour whose threshold is above its strongest possible rule (never active), and one whose highest possible membership is within the fusion tolerance of 0 (the lexicographic stage keeps every point within the tolerance of its maximum, so it keeps everything). Under a blend fusion only the first applies: there is no tolerance, and every non-zero set takes part.
 
 Why is this bad? Such a behaviour has no effect on any decision: its rules are written, checked and evaluated for nothing, and the priority order suggests a role it does not play.
 
@@ -19,7 +19,11 @@ Example:
 
 fn check(context: &Context) -> Vec<Finding> {
     let c = context.controller;
-    let Fusion::Lexicographic { tolerance, .. } = &c.fusion;
+    // Narrowing is a lexicographic notion; a blend fusion has no tolerance.
+    let tolerance = match &c.fusion {
+        Fusion::Lexicographic { tolerance, .. } => Some(*tolerance),
+        Fusion::Blend { .. } => None,
+    };
     let mut findings = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {
         if behaviour.rules.is_empty() {
@@ -51,7 +55,9 @@ fn check(context: &Context) -> Vec<Finding> {
                 .help("lower the threshold or check the rules' terms")
                 .about(b, None),
             );
-        } else if highest <= *tolerance {
+        } else if let Some(tolerance) = tolerance
+            && highest <= tolerance
+        {
             findings.push(
                 Finding::new(
                     behaviour.span,
@@ -59,7 +65,7 @@ fn check(context: &Context) -> Vec<Finding> {
                         "`{}` can never narrow the fusion set: its sets reach at most {}, within the tolerance {}",
                         behaviour.name,
                         num(highest),
-                        num(*tolerance)
+                        num(tolerance)
                     ),
                     "never narrows",
                 )

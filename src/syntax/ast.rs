@@ -170,9 +170,11 @@ pub enum Expr {
     Or(Vec<Expr>),
 }
 
-/// `fusion STRATEGY { statements }`.
+/// `fusion STRATEGY { statements }` (the default) or `fusion NAME: STRATEGY { ... }`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fusion {
+    /// The name of an alternative fusion; `None` for the file's default.
+    pub label: Option<Name>,
     pub strategy: Name,
     pub statements: Vec<FusionStatement>,
     pub span: Span,
@@ -193,4 +195,46 @@ pub enum FusionStatement {
         rule: Name,
         span: Span,
     },
+    /// `context BEHAVIOUR if EXPR`.
+    Context {
+        behaviour: Name,
+        condition: Expr,
+        span: Span,
+    },
+    /// `combine sets | values`.
+    Combine {
+        mode: Name,
+        span: Span,
+    },
+    /// `defuzzify OUTPUT METHOD`.
+    Defuzzify {
+        output: Name,
+        method: Name,
+        span: Span,
+    },
+}
+
+impl FusionStatement {
+    /// The keyword the statement starts with, for messages.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            FusionStatement::Priority { .. } => "priority",
+            FusionStatement::Tolerance { .. } => "tolerance",
+            FusionStatement::Tiebreak { .. } => "tiebreak",
+            FusionStatement::Context { .. } => "context",
+            FusionStatement::Combine { .. } => "combine",
+            FusionStatement::Defuzzify { .. } => "defuzzify",
+        }
+    }
+
+    pub fn span(&self) -> Span {
+        match self {
+            FusionStatement::Priority { span, .. }
+            | FusionStatement::Tolerance { span, .. }
+            | FusionStatement::Tiebreak { span, .. }
+            | FusionStatement::Context { span, .. }
+            | FusionStatement::Combine { span, .. }
+            | FusionStatement::Defuzzify { span, .. } => *span,
+        }
+    }
 }

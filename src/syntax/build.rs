@@ -62,6 +62,9 @@ fn parts(pair: Pair<Rule>) -> Vec<Pair<Rule>> {
                     | Rule::kw_priority
                     | Rule::kw_tolerance
                     | Rule::kw_tiebreak
+                    | Rule::kw_context
+                    | Rule::kw_combine
+                    | Rule::kw_defuzzify
                     | Rule::EOI
             )
         })
@@ -278,7 +281,10 @@ impl<'t> Builder<'t> {
 
     fn fusion(&mut self, pair: Pair<Rule>) -> Fusion {
         let whole = span(&pair);
-        let mut inner = parts(pair).into_iter();
+        let mut inner = parts(pair).into_iter().peekable();
+        let label = inner
+            .next_if(|p| p.as_rule() == Rule::fusion_label)
+            .and_then(|p| parts(p).into_iter().next().map(name));
         let strategy = name(inner.next().expect("grammar: fusion has a strategy"));
         let mut statements = Vec::new();
         for part in inner {
@@ -306,11 +312,40 @@ impl<'t> Builder<'t> {
                         });
                     }
                 }
+                Rule::context_stmt => {
+                    let mut pieces = parts(part).into_iter();
+                    if let (Some(behaviour), Some(condition)) = (pieces.next(), pieces.next()) {
+                        statements.push(FusionStatement::Context {
+                            behaviour: name(behaviour),
+                            condition: expr(condition),
+                            span: stmt_span,
+                        });
+                    }
+                }
+                Rule::combine_stmt => {
+                    if let Some(mode) = parts(part).into_iter().next().map(name) {
+                        statements.push(FusionStatement::Combine {
+                            mode,
+                            span: stmt_span,
+                        });
+                    }
+                }
+                Rule::defuzzify_stmt => {
+                    let mut pieces = parts(part).into_iter().map(name);
+                    if let (Some(output), Some(method)) = (pieces.next(), pieces.next()) {
+                        statements.push(FusionStatement::Defuzzify {
+                            output,
+                            method,
+                            span: stmt_span,
+                        });
+                    }
+                }
                 Rule::bad_fusion_stmt => self.swallowed(part, Rule::fusion_stmt_alone),
                 _ => {}
             }
         }
         Fusion {
+            label,
             strategy,
             statements,
             span: whole,

@@ -104,6 +104,10 @@ fn phrase(rule: Rule) -> &'static str {
         kw_priority | priority_stmt => "`priority`",
         kw_tolerance | tolerance_stmt => "`tolerance`",
         kw_tiebreak | tiebreak_stmt => "`tiebreak`",
+        kw_context | context_stmt => "`context`",
+        kw_combine | combine_stmt => "`combine`",
+        kw_defuzzify | defuzzify_stmt => "`defuzzify`",
+        fusion_label => "a fusion name `NAME:`",
         item_keyword | term_set | input_decl | output_decl | behaviour | fusion => {
             "an item (`terms`, `input`, `output`, `behaviour` or `fusion`)"
         }
@@ -123,7 +127,9 @@ fn phrase(rule: Rule) -> &'static str {
         term_def_alone => "a term definition `NAME = shape(...)`",
         behaviour_stmt_alone => "`threshold`, `table` or `rule`",
         row_alone => "a row `cells => cells`",
-        fusion_stmt_alone => "`priority`, `tolerance` or `tiebreak`",
+        fusion_stmt_alone => {
+            "`priority`, `tolerance`, `tiebreak`, `context`, `combine` or `defuzzify`"
+        }
         // Silent rules and entry points never reach an error report; a phrase anyway.
         _ => "a statement",
     }

@@ -174,11 +174,15 @@ fn eval_csv_gives_one_row_per_input_row_and_reports_every_bad_cell() {
 
 #[test]
 fn ir_and_tables_are_json_with_a_version() {
-    for command in ["ir", "tables"] {
+    for (command, version) in [
+        ("ir", bbfm::ir::IR_VERSION),
+        ("tables", bbfm::compile::TABLES_VERSION),
+    ] {
         let out = bbfm(&[command, "rules/bbfm.bbfm"]);
         assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
         let value: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-        assert_eq!(value["version"], 1);
+        assert_eq!(value["version"], version);
+        assert_eq!(version, 2);
     }
 }
 

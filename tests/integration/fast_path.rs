@@ -83,7 +83,10 @@ fn every_tiebreak_and_tolerance_decides_alike() {
                 tolerance: t,
                 tiebreaks: ts,
                 ..
-            } = &mut controller.fusion;
+            } = &mut controller.fusion
+            else {
+                panic!("rules/bbfm.bbfm's default fusion is lexicographic")
+            };
             *t = tolerance;
             ts[0] = tiebreak;
             ts[1] = tiebreaks[(j + k) % 4];

@@ -102,7 +102,9 @@ fn compiled_engine_equals_the_plain_evaluator_on_random_inputs() {
 #[test]
 fn fused_decisions_are_pareto_optimal_on_the_grid() {
     let (mut controller, _) = build("rules/bbfm.bbfm");
-    let bbfm::ir::Fusion::Lexicographic { tolerance, .. } = &mut controller.fusion;
+    let bbfm::ir::Fusion::Lexicographic { tolerance, .. } = &mut controller.fusion else {
+        panic!("rules/bbfm.bbfm's default fusion is lexicographic")
+    };
     *tolerance = 0.0;
     let tables = bbfm::compile::compile(&controller);
     let grids: Vec<Vec<f64>> = tables.outputs.iter().map(|o| o.grid.clone()).collect();
