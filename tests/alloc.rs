@@ -123,3 +123,20 @@ fn a_decision_allocates_nothing_on_the_dense_pass() {
     assert!(!engine.is_fast(0) && !engine.is_fast(1));
     assert_decisions_allocate_nothing(engine);
 }
+
+#[test]
+fn a_blend_decision_allocates_nothing() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/rules/bbfm.bbfm");
+    let file = SourceFile::new(
+        "rules/bbfm.bbfm",
+        std::fs::read_to_string(path).expect("reads"),
+    );
+    let (controller, _) = bbfm::frontend::build(&file).expect("compiles");
+    for name in ["cdb", "defuzzify_then_combine", "combine_then_defuzzify"] {
+        let mut controller = controller.clone();
+        controller.select_fusion(name).expect("a named fusion");
+        let engine = Engine::new(bbfm::compile::compile(&controller));
+        assert!(!engine.is_fast(0) && !engine.is_fast(1), "{name}");
+        assert_decisions_allocate_nothing(engine);
+    }
+}

@@ -2,6 +2,7 @@
 
 mod architecture;
 mod baselines;
+mod blend;
 mod cli;
 mod common;
 mod compare;
