@@ -128,3 +128,69 @@ fn tiebreak_names_agree_with_the_diagnostics_list() {
         Some(TieBreak::SmallestMagnitude)
     );
 }
+
+const WITH_ALTERNATIVES: &str = "
+input x in [0, 4] { N = sigmoid(-8, 0.6)  F = sigmoid(8, 1.4) }
+output u in [0, 1] step 0.1 { S = gaussian(0, 0.2)  L = gaussian(1, 0.2) }
+output v in [0, 1] step 0.1 { S = gaussian(0, 0.2) }
+behaviour a { rule 1: if x is N then u is S, v is S }
+behaviour b { rule 1: if x is F then u is L }
+fusion lexicographic { priority a > b  tiebreak u largest  tiebreak v largest }
+fusion cdb: blend {
+  context a if x is N
+  combine values
+  defuzzify v bisector
+}
+fusion plain: lexicographic { priority b > a  tiebreak u smallest  tiebreak v smallest }
+";
+
+#[test]
+fn named_fusions_are_kept_beside_the_default_and_one_can_be_selected() {
+    let (mut c, diagnostics) = lower_text(WITH_ALTERNATIVES);
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    assert_eq!(c.fusion.strategy(), "lexicographic");
+    let names: Vec<&str> = c.alternatives.iter().map(|a| a.name.as_str()).collect();
+    assert_eq!(names, ["cdb", "plain"]);
+    c.select_fusion("cdb").expect("named");
+    assert_eq!(c.selected.as_deref(), Some("cdb"));
+    let Fusion::Blend {
+        behaviours,
+        contexts,
+        combine,
+        defuzzifiers,
+    } = &c.fusion
+    else {
+        panic!("cdb is a blend: {:?}", c.fusion)
+    };
+    assert_eq!(behaviours, &[0, 1]);
+    assert_eq!(contexts.len(), 1);
+    assert_eq!(contexts[0].behaviour, 0);
+    assert_eq!(*combine, Combine::Values);
+    // `u` is not named: centroid by default.
+    assert_eq!(
+        defuzzifiers,
+        &[Defuzzifier::Centroid, Defuzzifier::Bisector]
+    );
+    c.select_fusion("plain").expect("named");
+    assert_eq!(c.fusion.participants(), &[1, 0]);
+    let error = c.select_fusion("lexicographic").expect_err("not a name");
+    assert!(
+        error.contains("the named fusions are cdb, plain"),
+        "{error}"
+    );
+}
+
+#[test]
+fn disabling_a_behaviour_removes_it_from_every_fusion() {
+    let (mut c, _) = lower_text(WITH_ALTERNATIVES);
+    c.disable_behaviour("a").expect("a behaviour");
+    assert_eq!(c.fusion.participants(), &[1]);
+    for alternative in &c.alternatives {
+        assert_eq!(
+            alternative.fusion.participants(),
+            &[1],
+            "{}",
+            alternative.name
+        );
+    }
+}

@@ -361,6 +361,18 @@ pub fn mark_inputs(antecedent: &Antecedent, used: &mut [bool]) {
     }
 }
 
+/// The conditions of every blend context, in the default fusion and the
+/// named ones: they read input terms as rules do.
+pub fn context_conditions(controller: &Controller) -> impl Iterator<Item = &Antecedent> {
+    std::iter::once(&controller.fusion)
+        .chain(controller.alternatives.iter().map(|a| &a.fusion))
+        .flat_map(|fusion| match fusion {
+            crate::ir::Fusion::Blend { contexts, .. } => contexts.as_slice(),
+            crate::ir::Fusion::Lexicographic { .. } => &[],
+        })
+        .map(|context| &context.condition)
+}
+
 /// Formats a value for messages: up to 4 decimals.
 pub fn num(x: f64) -> String {
     let text = format!("{x:.4}");

@@ -11,6 +11,7 @@
 mod behaviour_never_narrows;
 mod conflicting_rules;
 mod constant_behaviour;
+mod constant_context;
 pub mod context;
 mod controller_coverage_gap;
 mod coverage;
@@ -132,6 +133,7 @@ pub const LINTS: &[Lint] = &[
     constant_behaviour::LINT,
     behaviour_never_narrows::LINT,
     discontinuous_rules::LINT,
+    constant_context::LINT,
 ];
 
 /// The pseudo-lint for `allow(...)` naming no lint.

@@ -6,7 +6,7 @@ pub const LINT: Lint = Lint {
     name: "unused-term",
     default: Level::Warn,
     summary: "a linguistic term that no rule uses",
-    doc: "What it does: reports input terms that appear in no rule's condition and output terms that appear in no rule's conclusion. A term of a shared term set is judged per variable.
+    doc: "What it does: reports input terms that appear in no rule's condition (nor in any blend context) and output terms that appear in no rule's conclusion. A term of a shared term set is judged per variable.
 
 Why is this bad? An unused term is either dead weight or a sign that a rule was meant to use it (and uses a neighbour instead); it also shifts what the other terms mean to a reader.
 
@@ -42,6 +42,10 @@ fn check(context: &Context) -> Vec<Finding> {
         for consequent in &rule.consequents {
             outputs[consequent.output][consequent.term] = true;
         }
+    }
+    for condition in super::context::context_conditions(c) {
+        mark(condition, &mut inputs);
+        super::context::mark_inputs(condition, &mut input_read);
     }
     let output_set: Vec<bool> = outputs.iter().map(|o| o.iter().any(|u| *u)).collect();
     let mut findings = Vec::new();

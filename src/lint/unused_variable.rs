@@ -5,7 +5,7 @@ pub const LINT: Lint = Lint {
     name: "unused-variable",
     default: Level::Warn,
     summary: "an input no rule reads, or an output no rule sets",
-    doc: "What it does: reports input variables that no rule's condition reads and output variables that no rule concludes on.
+    doc: "What it does: reports input variables that no rule's condition (nor any blend context) reads and output variables that no rule concludes on.
 
 Why is this bad? An unused input still has to be supplied at every decision; an output that no rule sets is always decided by its tie-break alone, over its whole domain.
 
@@ -23,6 +23,9 @@ fn check(context: &Context) -> Vec<Finding> {
         for consequent in &rule.consequents {
             set[consequent.output] = true;
         }
+    }
+    for condition in super::context::context_conditions(c) {
+        super::context::mark_inputs(condition, &mut read);
     }
     let mut findings = Vec::new();
     for (v, r) in c.inputs.iter().zip(read) {

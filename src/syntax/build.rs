@@ -313,6 +313,13 @@ impl<'t> Builder<'t> {
                     }
                 }
                 Rule::context_stmt => {
+                    // The statement ends at its last token, not at the
+                    // whitespace and comments the last `or` attempt skipped.
+                    let end = part.clone().into_inner().flatten().last();
+                    let stmt_span = Span::new(
+                        stmt_span.start,
+                        end.map_or(stmt_span.end, |p| p.as_span().end()),
+                    );
                     let mut pieces = parts(part).into_iter();
                     if let (Some(behaviour), Some(condition)) = (pieces.next(), pieces.next()) {
                         statements.push(FusionStatement::Context {
