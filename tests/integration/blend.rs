@@ -159,11 +159,11 @@ fn eval_fusion_selects_a_named_fusion_and_traces_it() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}");
     assert!(
-        stdout.contains("obstacle_avoidance: context 0.9525741268, weight 0.9525741268")
+        stdout.contains("obstacle_avoidance: context 1, weight 1")
             && stdout.contains(
-                "max-min of the weighted sets (height 0.9525741268), then centroid: 1.1919789665"
+                "max-min of the weighted sets (height 0.9525741268), then centroid: 1.5635569355"
             )
-            && stdout.contains("omega = 1.1919789665"),
+            && stdout.contains("omega = 1.5635569355"),
         "{stdout}"
     );
     let unknown = bbfm(

@@ -9,7 +9,17 @@ use crate::sim::world::Grid;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-const COLOURS: [RGBColor; 6] = [BLUE, RED, GREEN, MAGENTA, CYAN, RGBColor(200, 120, 0)];
+const COLOURS: [RGBColor; 9] = [
+    BLUE,
+    RED,
+    GREEN,
+    MAGENTA,
+    CYAN,
+    RGBColor(200, 120, 0),
+    RGBColor(120, 60, 20),
+    RGBColor(128, 128, 0),
+    RGBColor(90, 90, 90),
+];
 const CONE: RGBColor = RGBColor(150, 150, 150);
 /// Margin around the drawn world, m.
 const PAD: f64 = 0.3;
