@@ -96,6 +96,23 @@ impl Lowering {
             .contains(&(keyword.to_string(), name.to_string()))
     }
 
+    /// The index of the output a fusion statement names, or `None` after
+    /// reporting it as unknown (unless its declaration already failed).
+    fn named_output(&mut self, outputs: &[Variable], output: &ast::Name) -> Option<usize> {
+        let index = outputs.iter().position(|v| v.name == output.text);
+        if index.is_none() && !self.is_broken("output", &output.text) {
+            self.error(
+                Problem::UnknownVariable {
+                    name: output.text.clone(),
+                    role: "output",
+                    known: outputs.iter().map(|v| v.name.clone()).collect(),
+                }
+                .at(output.span),
+            );
+        }
+        index
+    }
+
     fn file(&mut self, file: &ast::File) -> Controller {
         self.broken = file
             .broken
@@ -815,19 +832,7 @@ impl Lowering {
                     tolerance_span = value.span;
                 }
                 ast::FusionStatement::Tiebreak { output, rule, span } => {
-                    let index = outputs.iter().position(|v| v.name == output.text);
-                    let Some(index) = index else {
-                        if self.is_broken("output", &output.text) {
-                            continue;
-                        }
-                        self.error(
-                            Problem::UnknownVariable {
-                                name: output.text.clone(),
-                                role: "output",
-                                known: outputs.iter().map(|v| v.name.clone()).collect(),
-                            }
-                            .at(output.span),
-                        );
+                    let Some(index) = self.named_output(outputs, output) else {
                         continue;
                     };
                     if tiebreak_seen[index] {
@@ -945,17 +950,7 @@ impl Lowering {
                     method,
                     span,
                 } => {
-                    let Some(index) = outputs.iter().position(|v| v.name == output.text) else {
-                        if !self.is_broken("output", &output.text) {
-                            self.error(
-                                Problem::UnknownVariable {
-                                    name: output.text.clone(),
-                                    role: "output",
-                                    known: outputs.iter().map(|v| v.name.clone()).collect(),
-                                }
-                                .at(output.span),
-                            );
-                        }
+                    let Some(index) = self.named_output(outputs, output) else {
                         continue;
                     };
                     if defuzzify_seen[index] {
