@@ -153,19 +153,8 @@ impl Grid {
         };
         let mut t_col = t0 + first(local.x, col, step_col, delta_col);
         let mut t_row = t0 + first(local.y, row, step_row, delta_row);
+        let (w, h) = (self.width as i64, self.height as i64);
         loop {
-            if t_col.min(t_row) > limit {
-                return Walk::Miss;
-            }
-            // Outside the grid and moving away from it: nothing more to meet.
-            let (w, h) = (self.width as i64, self.height as i64);
-            if (col < 0 && step_col < 0)
-                || (col >= w && step_col > 0)
-                || (row < 0 && step_row < 0)
-                || (row >= h && step_row > 0)
-            {
-                return Walk::Miss;
-            }
             let t = if t_col < t_row {
                 col += step_col;
                 let t = t_col;
@@ -180,12 +169,24 @@ impl Grid {
             if t > limit {
                 return Walk::Miss;
             }
-            if self.cell(col, row) {
+            if col < 0 || row < 0 || col >= w || row >= h {
+                // Outside the grid and moving away from it: nothing more to meet.
+                if (col < 0 && step_col < 0)
+                    || (col >= w && step_col > 0)
+                    || (row < 0 && step_row < 0)
+                    || (row >= h && step_row > 0)
+                {
+                    return Walk::Miss;
+                }
+                continue;
+            }
+            let index = row as usize * self.width + col as usize;
+            if self.occupied[index] {
                 return Walk::Hit(t);
             }
             if let Some(open) = open
                 && t > t0 + 1.0
-                && open.at(col, row, self) >= 3
+                && open.distance[index] >= 3
             {
                 return Walk::Open(t);
             }
