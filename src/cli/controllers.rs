@@ -107,6 +107,13 @@ fn fuzzy(path: &Path, fusion: Option<&str>, disable: &[String]) -> Result<SimCon
         }
     }
     let tables = crate::compile::compile(&ir);
+    if tables.priority.is_empty() {
+        errln!(
+            "error: {}: no behaviour is left to drive the robot\n  = help: disable fewer behaviours",
+            path.display()
+        );
+        return Err(INPUT_ERRORS);
+    }
     match FuzzyController::new(Engine::new(tables)) {
         Ok(c) => Ok(SimController::Fuzzy(Box::new(c))),
         Err(message) => {

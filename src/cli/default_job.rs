@@ -61,7 +61,7 @@ pub fn run() -> u8 {
             Err(code) => return code,
         }
     }
-    let results = run_all(&scenarios, &controller, None, None);
+    let results = run_all(&scenarios, &controller, None, None, false);
     let summaries = summaries(&scenarios, &results);
     if let Err(error) = write_out(
         Path::new(DEFAULT_REPORT),

@@ -80,11 +80,11 @@ pub fn parse_yaml(file: &SourceFile) -> Result<MapYaml, Vec<Diagnostic>> {
                     .trim_start_matches('[')
                     .trim_end_matches(']')
                     .split(',')
-                    .map(|p| p.trim().parse().ok())
+                    .map(|p| p.trim().parse().ok().filter(|v: &f64| v.is_finite()))
                     .collect();
                 match parts[..] {
                     [Some(x), Some(y), Some(yaw)] => origin = Some(([x, y, yaw], span)),
-                    _ => errors.push(invalid(span, "`origin` needs `[x, y, yaw]`", "e.g. `origin: [-10.0, -10.0, 0.0]`")),
+                    _ => errors.push(invalid(span, "`origin` needs `[x, y, yaw]` of finite numbers", "e.g. `origin: [-10.0, -10.0, 0.0]`")),
                 }
             }
             "mode" => {}

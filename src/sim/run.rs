@@ -61,8 +61,19 @@ pub struct Run {
     pub steps: Vec<Step>,
 }
 
-/// Runs `scenario` once with noise seed `seed`.
+/// Runs `scenario` once with noise seed `seed`, keeping every step.
 pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> Run {
+    run_recording(scenario, controller, seed, true)
+}
+
+/// Runs `scenario` once; `record` keeps every step in `Run::steps` (for
+/// traces and plots), else only the metrics are kept and memory stays flat.
+pub fn run_recording(
+    scenario: &Scenario,
+    controller: &mut impl Controller,
+    seed: u64,
+    record: bool,
+) -> Run {
     let mut rng = Noise::new(seed);
     let robot = scenario.robot;
     let dt = scenario.control_period_s;
@@ -88,7 +99,7 @@ pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> 
             outcome = Outcome::Reached;
             break;
         }
-        if step >= best_at + stuck_steps {
+        if step >= best_at.saturating_add(stuck_steps) {
             outcome = Outcome::Stuck;
             break;
         }
@@ -121,28 +132,32 @@ pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> 
         let asked = (decision.u, decision.omega);
         command = robot.feasible(asked, command, dt);
         let (u, omega) = command;
-        steps.push(Step {
-            t: step as f64 * dt,
-            x: truth.position.x,
-            y: truth.position.y,
-            theta: truth.theta,
-            u,
-            omega,
-            d_l: readings.left,
-            d_f: readings.front,
-            d_r: readings.right,
-            rho,
-            alpha,
-            clearance,
-            narrowed: decision.narrowed,
-        });
+        if record {
+            steps.push(Step {
+                t: step as f64 * dt,
+                x: truth.position.x,
+                y: truth.position.y,
+                theta: truth.theta,
+                u,
+                omega,
+                d_l: readings.left,
+                d_f: readings.front,
+                d_r: readings.right,
+                rho,
+                alpha,
+                clearance,
+                narrowed: decision.narrowed,
+            });
+        }
         // Drive the period in short sub-steps, checking for contact after each.
         let substeps = ((u * dt) / (robot.body_radius_m / 4.0)).ceil().max(1.0) as usize;
         let h = dt / substeps as f64;
-        let before = truth.theta;
         let mut hit = false;
         for _ in 0..substeps {
             let next = truth.advanced(u, omega, h);
+            // The turn actually made, not a difference of wrapped headings,
+            // so a period that turns more than pi is not under-counted.
+            turned += (omega * h).abs();
             distance += (next.position - truth.position).norm();
             truth = next;
             if !scenario
@@ -153,7 +168,6 @@ pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> 
                 break;
             }
         }
-        turned += wrap(truth.theta - before).abs();
         u_sum += u;
         taken = step + 1;
         let (nu, nomega) = if scenario.odometry_noise > 0.0 {
@@ -178,6 +192,10 @@ pub fn run(scenario: &Scenario, controller: &mut impl Controller, seed: u64) -> 
         if rho_now < best_rho - 0.05 {
             (best_rho, best_at) = (rho_now, step + 1);
         }
+    }
+    // Arrived during the last period of the time limit.
+    if outcome == Outcome::Timeout && rho_of(&believed) <= scenario.tolerance_m {
+        outcome = Outcome::Reached;
     }
     let steps_f = taken.max(1) as f64;
     Run {

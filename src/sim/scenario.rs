@@ -298,14 +298,17 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "move the start, or the obstacle",
         ));
     }
-    if !(parsed.control_period_s > 0.0
+    if !(parsed.control_period_s.is_finite()
+        && parsed.control_period_s > 0.0
+        && parsed.time_limit_s.is_finite()
         && parsed.time_limit_s > 0.0
+        && parsed.tolerance_m.is_finite()
         && parsed.tolerance_m > 0.0
         && parsed.runs > 0)
     {
         errors.push(invalid(
             Span::new(0, 0),
-            "control_period_s, time_limit_s, tolerance_m and runs must be positive",
+            "control_period_s, time_limit_s, tolerance_m and runs must be positive and finite",
             "settings",
             "check the settings",
         ));
@@ -331,12 +334,52 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "lower runs, [sonar] rays_per_cone or the number of angles",
         ));
     }
-    if parsed.sonar.angles_deg.is_empty() || parsed.sonar.range_m <= 0.0 {
+    let sonar = &parsed.sonar;
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let group_ok =
+        |g: &[usize]| !g.is_empty() && g.iter().all(|&i| (1..=sonar.angles_deg.len()).contains(&i));
+    if sonar.angles_deg.is_empty()
+        || sonar.angles_deg.iter().any(|a| !a.is_finite())
+        || !positive(sonar.range_m)
+        || !(sonar.cone_deg.is_finite() && sonar.cone_deg >= 0.0)
+        || sonar.rays_per_cone == 0
+        || !(group_ok(&sonar.right) && group_ok(&sonar.front) && group_ok(&sonar.left))
+    {
         errors.push(invalid(
             Span::new(0, 0),
-            "the sonar ring needs at least one sensor and a positive range",
+            "the sonar ring needs at least one sensor at a finite angle, a positive range, a cone of 0 degrees or more, at least one ray per cone, and groups that name existing sensors (1-based)",
             "sonar",
             "check [sonar]",
+        ));
+    }
+    let robot = &parsed.robot;
+    if ![
+        robot.wheel_radius_m,
+        robot.wheel_base_m,
+        robot.body_radius_m,
+        robot.u_max,
+        robot.omega_max,
+        robot.wheel_speed_max,
+    ]
+    .into_iter()
+    .all(positive)
+        || ![robot.u_accel_max, robot.omega_accel_max]
+            .into_iter()
+            .all(|v| v.is_finite() && v >= 0.0)
+    {
+        errors.push(invalid(
+            Span::new(0, 0),
+            "every [robot] size, speed and rate limit must be a positive finite number (acceleration limits 0 for none)",
+            "robot",
+            "check [robot]",
+        ));
+    }
+    if !positive(parsed.stuck_time_s) {
+        errors.push(invalid(
+            Span::new(0, 0),
+            "stuck_time_s must be a positive finite number of seconds",
+            "settings",
+            "e.g. `stuck_time_s = 20`",
         ));
     }
     if !errors.is_empty() {

@@ -161,6 +161,27 @@ fn bad_scenarios_give_file_line_column_errors() {
             "start = { x = 0, y = 0, theta_deg = 0 }\n",
             "missing field `goal`",
         ),
+        // Values that would hang, overflow or panic a run are refused.
+        (
+            "no-body.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\n[robot]\nbody_radius_m = 0\n",
+            "every [robot] size, speed and rate limit must be a positive finite number",
+        ),
+        (
+            "nan-range.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\n[sonar]\nrange_m = nan\n",
+            "a positive range",
+        ),
+        (
+            "bad-group.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\n[sonar]\nright = [99]\n",
+            "groups that name existing sensors",
+        ),
+        (
+            "endless-stuck.toml",
+            "start = { x = 0, y = 0, theta_deg = 0 }\ngoal = { x = 1, y = 1 }\nstuck_time_s = inf\n",
+            "stuck_time_s must be a positive finite number",
+        ),
     ];
     let dir = std::env::temp_dir().join(format!("bbfm-sim-tests-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");

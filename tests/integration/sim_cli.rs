@@ -202,3 +202,24 @@ fn watch_reruns_on_change_and_keeps_the_last_good_controller() {
 fn child_is_gone(child: &mut std::process::Child) -> bool {
     matches!(child.try_wait(), Ok(Some(_)))
 }
+
+#[test]
+fn watch_refuses_what_it_cannot_find_instead_of_polling_forever() {
+    let typo = bbfm(&[
+        "sim",
+        "scenarios/scenario1.toml",
+        "--watch",
+        "--controller",
+        "bbfm-no-lmm",
+    ]);
+    assert_eq!(typo.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&typo.stderr)
+            .contains("neither a rule file nor a known controller")
+    );
+    let missing = bbfm(&["sim", "scenarios/nowhere.toml", "--watch"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&missing.stderr).contains("cannot watch `scenarios/nowhere.toml`")
+    );
+}

@@ -68,7 +68,7 @@ pub fn run(args: &CompareArgs) -> u8 {
     };
     let results: Vec<_> = controllers
         .iter()
-        .map(|c| run_all(&scenarios, &c.controller, args.runs, args.seed))
+        .map(|c| run_all(&scenarios, &c.controller, args.runs, args.seed, false))
         .collect();
     let summaries: Vec<_> = results.iter().map(|r| summaries(&scenarios, r)).collect();
     let names: Vec<&str> = controllers.iter().map(|c| c.name.as_str()).collect();

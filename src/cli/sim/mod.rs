@@ -10,7 +10,7 @@ use super::controllers::{SimController, resolve};
 use super::files::{read_source, report as report_diagnostics};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::sim::controller::Controller;
-use crate::sim::run::{Run, run};
+use crate::sim::run::{Run, run_recording};
 use crate::sim::scenario::{self, Scenario};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -77,14 +77,21 @@ pub fn load_controller(spec: &str) -> Result<SimController, u8> {
     resolve(spec).map(|r| r.controller)
 }
 
+/// The first runs of each scenario keep their steps for the figures and the
+/// first run's trace; the others keep only their metrics, so that 100,000
+/// runs do not hold 100,000 traces in memory.
+pub const RECORDED_RUNS: u64 = 30;
+
 /// Every run of every scenario, in parallel across runs, with a progress bar
 /// on a terminal. Each run's result depends only on its scenario and seed, so
-/// the results are the same whatever the number of threads.
+/// the results are the same whatever the number of threads. `record_all`
+/// keeps every run's steps (for `--trace`).
 pub fn run_all<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
     controller: &C,
     runs: Option<usize>,
     seed: Option<u64>,
+    record_all: bool,
 ) -> Vec<Vec<(u64, Run)>> {
     let total: usize = scenarios.iter().map(|s| runs.unwrap_or(s.runs)).sum();
     // indicatif draws nothing when stderr is not a terminal (pipes, CI, tests).
@@ -104,7 +111,8 @@ pub fn run_all<C: Controller + Clone + Send + Sync>(
                     || controller.clone(),
                     |controller, k| {
                         let seed = base.wrapping_add(k);
-                        let result = run(scenario, controller, seed);
+                        let record = record_all || k < RECORDED_RUNS;
+                        let result = run_recording(scenario, controller, seed, record);
                         progress.inc(1);
                         (seed, result)
                     },
@@ -141,7 +149,7 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
     controller: &C,
 ) -> u8 {
-    let results = run_all(scenarios, controller, args.runs, args.seed);
+    let results = run_all(scenarios, controller, args.runs, args.seed, args.trace);
     let summaries = summaries(scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)

@@ -11,7 +11,7 @@
 use super::super::controllers::{SimController, resolve};
 use super::{SimArgs, load_controller, load_scenarios, simulate_and_print};
 use crate::sim::scenario::Scenario;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 const POLL: Duration = Duration::from_millis(250);
@@ -25,11 +25,17 @@ fn contents(files: &[PathBuf]) -> Vec<Option<Vec<u8>>> {
 
 /// Runs until interrupted; the exit code is never reached in normal use.
 pub fn run(args: &SimArgs) -> u8 {
-    // A named controller is watched through its rule file.
+    // A named controller is watched through its rule file. What cannot be
+    // found at the start is a usage error: a typo must not poll forever.
     let rules = match resolve(&args.controller) {
         Ok(resolved) => resolved.rules,
-        Err(_) => Some(PathBuf::from(&args.controller)),
+        Err(_) if Path::new(&args.controller).is_file() => Some(PathBuf::from(&args.controller)),
+        Err(code) => return code,
     };
+    if let Some(missing) = args.scenarios.iter().find(|p| !p.is_file()) {
+        errln!("error: cannot watch `{}`: no such file", missing.display());
+        return super::super::USAGE;
+    }
     let Some(rules) = rules else {
         errln!(
             "error: `{}` is built in: there is no rule file to watch",
