@@ -12,6 +12,7 @@ pub mod cli;
 pub mod compile;
 pub mod diagnostic;
 pub mod engine;
+pub mod export;
 pub mod frontend;
 pub mod ir;
 pub mod lint;

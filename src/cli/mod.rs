@@ -41,6 +41,7 @@ mod controllers;
 mod default_job;
 mod dump;
 mod eval;
+mod export;
 mod files;
 mod lint;
 mod sim;
@@ -90,6 +91,8 @@ enum Command {
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
     Tables { file: PathBuf },
+    /// Export a rule file's compiled controller: `--to c` writes a C99 header with `decide()`.
+    Export(export::ExportArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -116,6 +119,7 @@ pub fn main() -> ExitCode {
         Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
+        Some(Command::Export(args)) => export::run(&args),
     };
     ExitCode::from(code)
 }

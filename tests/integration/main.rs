@@ -6,6 +6,7 @@ mod blend;
 mod cli;
 mod common;
 mod compare;
+mod export_c;
 mod fast_path;
 mod fixtures;
 mod lint;
