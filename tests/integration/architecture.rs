@@ -56,6 +56,16 @@ fn engine_runs_on_tables_alone() {
 }
 
 #[test]
+fn exporters_read_the_tables_alone() {
+    for (file, module) in references("export") {
+        assert!(
+            ["compile", "membership"].contains(&module.as_str()),
+            "{file} refers to crate::{module}"
+        );
+    }
+}
+
+#[test]
 fn reference_evaluator_is_independent_of_the_compiled_path() {
     let text =
         std::fs::read_to_string(super::common::root().join("src/reference.rs")).expect("readable");
