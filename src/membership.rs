@@ -27,6 +27,45 @@ pub enum Shape {
     SShape { start: f64, end: f64 },
     /// 1 at `at` and 0 elsewhere; on an output grid, 1 at the nearest grid point.
     Singleton { at: f64 },
+    /// 1 on `[min(start, end), max(start, end)]`, 0 elsewhere (fuzzylite's Rectangle).
+    Rectangle { start: f64, end: f64 },
+    /// A Gaussian rising to 1 at `center_a`, 1 up to `center_b`, a Gaussian falling after.
+    GaussianProduct {
+        center_a: f64,
+        sigma_a: f64,
+        center_b: f64,
+        sigma_b: f64,
+    },
+    /// `1 / (1 + |(x - center) / width|^(2 slope))`.
+    Bell { center: f64, width: f64, slope: f64 },
+    /// `|sigmoid(left, rising) - sigmoid(right, falling)|`.
+    SigmoidDifference {
+        left: f64,
+        rising: f64,
+        falling: f64,
+        right: f64,
+    },
+    /// `sigmoid(left, rising) * sigmoid(right, falling)`.
+    SigmoidProduct {
+        left: f64,
+        rising: f64,
+        falling: f64,
+        right: f64,
+    },
+    /// An S shape from `a` to `b` times a Z shape from `c` to `d`.
+    PiShape { a: f64, b: f64, c: f64, d: f64 },
+    /// Linear from 0 at `start` to 1 at `end` (either direction), flat beyond.
+    Ramp { start: f64, end: f64 },
+    /// `(1 + cos(2 pi (x - center) / width)) / 2` within `width / 2` of `center`, 0 elsewhere.
+    Cosine { center: f64, width: f64 },
+    /// Rises (or falls) like `(end - inflection) / (2 end - inflection - x)` to 1 at `end`.
+    Concave { inflection: f64, end: f64 },
+    /// `exp(-|10 (x - center) / width|)`.
+    Spike { center: f64, width: f64 },
+    /// 1 from `start` towards `direction` (inclusive), 0 on the other side.
+    Binary { start: f64, direction: f64 },
+    /// `value` everywhere.
+    Constant { value: f64 },
 }
 
 /// Why a shape could not be built from a name and its arguments.
@@ -45,6 +84,24 @@ pub const SHAPES: &[(&str, &[&str])] = &[
     ("zshape", &["start", "end"]),
     ("sshape", &["start", "end"]),
     ("singleton", &["at"]),
+    ("rectangle", &["start", "end"]),
+    (
+        "gaussian_product",
+        &["center_a", "sigma_a", "center_b", "sigma_b"],
+    ),
+    ("bell", &["center", "width", "slope"]),
+    (
+        "sigmoid_difference",
+        &["left", "rising", "falling", "right"],
+    ),
+    ("sigmoid_product", &["left", "rising", "falling", "right"]),
+    ("pishape", &["a", "b", "c", "d"]),
+    ("ramp", &["start", "end"]),
+    ("cosine", &["center", "width"]),
+    ("concave", &["inflection", "end"]),
+    ("spike", &["center", "width"]),
+    ("binary", &["start", "direction"]),
+    ("constant", &["value"]),
 ];
 
 impl Shape {
@@ -66,6 +123,39 @@ impl Shape {
             ("zshape", &[start, end]) => Shape::ZShape { start, end },
             ("sshape", &[start, end]) => Shape::SShape { start, end },
             ("singleton", &[at]) => Shape::Singleton { at },
+            ("rectangle", &[start, end]) => Shape::Rectangle { start, end },
+            ("gaussian_product", &[center_a, sigma_a, center_b, sigma_b]) => {
+                Shape::GaussianProduct {
+                    center_a,
+                    sigma_a,
+                    center_b,
+                    sigma_b,
+                }
+            }
+            ("bell", &[center, width, slope]) => Shape::Bell {
+                center,
+                width,
+                slope,
+            },
+            ("sigmoid_difference", &[left, rising, falling, right]) => Shape::SigmoidDifference {
+                left,
+                rising,
+                falling,
+                right,
+            },
+            ("sigmoid_product", &[left, rising, falling, right]) => Shape::SigmoidProduct {
+                left,
+                rising,
+                falling,
+                right,
+            },
+            ("pishape", &[a, b, c, d]) => Shape::PiShape { a, b, c, d },
+            ("ramp", &[start, end]) => Shape::Ramp { start, end },
+            ("cosine", &[center, width]) => Shape::Cosine { center, width },
+            ("concave", &[inflection, end]) => Shape::Concave { inflection, end },
+            ("spike", &[center, width]) => Shape::Spike { center, width },
+            ("binary", &[start, direction]) => Shape::Binary { start, direction },
+            ("constant", &[value]) => Shape::Constant { value },
             _ => return Err(ShapeError::Unknown),
         })
     }
@@ -80,6 +170,18 @@ impl Shape {
             Shape::ZShape { .. } => "zshape",
             Shape::SShape { .. } => "sshape",
             Shape::Singleton { .. } => "singleton",
+            Shape::Rectangle { .. } => "rectangle",
+            Shape::GaussianProduct { .. } => "gaussian_product",
+            Shape::Bell { .. } => "bell",
+            Shape::SigmoidDifference { .. } => "sigmoid_difference",
+            Shape::SigmoidProduct { .. } => "sigmoid_product",
+            Shape::PiShape { .. } => "pishape",
+            Shape::Ramp { .. } => "ramp",
+            Shape::Cosine { .. } => "cosine",
+            Shape::Concave { .. } => "concave",
+            Shape::Spike { .. } => "spike",
+            Shape::Binary { .. } => "binary",
+            Shape::Constant { .. } => "constant",
         }
     }
 
@@ -92,6 +194,37 @@ impl Shape {
             Shape::Trapezoid { a, b, c, d } => vec![a, b, c, d],
             Shape::ZShape { start, end } | Shape::SShape { start, end } => vec![start, end],
             Shape::Singleton { at } => vec![at],
+            Shape::Rectangle { start, end } | Shape::Ramp { start, end } => vec![start, end],
+            Shape::GaussianProduct {
+                center_a,
+                sigma_a,
+                center_b,
+                sigma_b,
+            } => vec![center_a, sigma_a, center_b, sigma_b],
+            Shape::Bell {
+                center,
+                width,
+                slope,
+            } => vec![center, width, slope],
+            Shape::SigmoidDifference {
+                left,
+                rising,
+                falling,
+                right,
+            }
+            | Shape::SigmoidProduct {
+                left,
+                rising,
+                falling,
+                right,
+            } => vec![left, rising, falling, right],
+            Shape::PiShape { a, b, c, d } => vec![a, b, c, d],
+            Shape::Cosine { center, width } | Shape::Spike { center, width } => {
+                vec![center, width]
+            }
+            Shape::Concave { inflection, end } => vec![inflection, end],
+            Shape::Binary { start, direction } => vec![start, direction],
+            Shape::Constant { value } => vec![value],
         }
     }
 
@@ -135,7 +268,119 @@ impl Shape {
                     0.0
                 }
             }
+            shape => fuzzylite_membership(shape, x),
         }
+    }
+}
+
+/// The shapes that came from fuzzylite, with its formulas as written in
+/// pyfuzzylite 8 (`fuzzylite/term.py`), so imported engines give its numbers.
+fn fuzzylite_membership(shape: Shape, x: f64) -> f64 {
+    let sigmoid = |inflection: f64, slope: f64| 1.0 / (1.0 + (-slope * (x - inflection)).exp());
+    let gaussian = |center: f64, sigma: f64| (-(x - center).powi(2) / (2.0 * sigma * sigma)).exp();
+    match shape {
+        Shape::Rectangle { start, end } => {
+            let inside = (start.min(end)..=start.max(end)).contains(&x);
+            if inside { 1.0 } else { 0.0 }
+        }
+        Shape::GaussianProduct {
+            center_a,
+            sigma_a,
+            center_b,
+            sigma_b,
+        } => {
+            let a = if x < center_a {
+                gaussian(center_a, sigma_a)
+            } else {
+                1.0
+            };
+            let b = if x > center_b {
+                gaussian(center_b, sigma_b)
+            } else {
+                1.0
+            };
+            a * b
+        }
+        Shape::Bell {
+            center,
+            width,
+            slope,
+        } => 1.0 / (1.0 + ((x - center) / width).abs().powf(2.0 * slope)),
+        Shape::SigmoidDifference {
+            left,
+            rising,
+            falling,
+            right,
+        } => (sigmoid(left, rising) - sigmoid(right, falling)).abs(),
+        Shape::SigmoidProduct {
+            left,
+            rising,
+            falling,
+            right,
+        } => sigmoid(left, rising) * sigmoid(right, falling),
+        Shape::PiShape { a, b, c, d } => s_curve(x, a, b) * z_curve(x, c, d),
+        Shape::Ramp { start, end } => {
+            if start < end {
+                if x >= end {
+                    1.0
+                } else if x > start {
+                    (x - start) / (end - start)
+                } else {
+                    0.0
+                }
+            } else if start > end {
+                if x <= end {
+                    1.0
+                } else if x < start {
+                    (start - x) / (start - end)
+                } else {
+                    0.0
+                }
+            } else {
+                f64::NAN
+            }
+        }
+        Shape::Cosine { center, width } => {
+            let within = x >= center - 0.5 * width && x <= center + 0.5 * width;
+            if x.is_finite() && within {
+                0.5 * (1.0 + (2.0 / width * std::f64::consts::PI * (x - center)).cos())
+            } else {
+                0.0
+            }
+        }
+        Shape::Concave { inflection, end } => {
+            if inflection <= end && x < end {
+                (end - inflection) / (2.0 * end - inflection - x)
+            } else if inflection >= end && x > end {
+                (inflection - end) / (inflection - 2.0 * end + x)
+            } else {
+                1.0
+            }
+        }
+        Shape::Spike { center, width } => (-(10.0 / width * (x - center)).abs()).exp(),
+        Shape::Binary { start, direction } => {
+            let right = direction > start && x >= start;
+            let left = direction < start && x <= start;
+            if right || left { 1.0 } else { 0.0 }
+        }
+        Shape::Constant { value } => value,
+        _ => unreachable!("the paper's shapes are evaluated by `Shape::membership`"),
+    }
+}
+
+/// fuzzylite's ZShape, which splits at the midpoint on the other side of the
+/// S shape's comparison.
+fn z_curve(x: f64, start: f64, end: f64) -> f64 {
+    if x <= start {
+        1.0
+    } else if x < 0.5 * (start + end) {
+        let t = (x - start) / (end - start);
+        1.0 - 2.0 * t * t
+    } else if x < end {
+        let t = (x - end) / (end - start);
+        2.0 * t * t
+    } else {
+        0.0
     }
 }
 

@@ -6,7 +6,8 @@
 //! shapes and of the output grids with the engine.
 
 use crate::ir::{
-    Antecedent, Combine, Controller, Defuzzifier, Fusion, MAXIMUM_TOLERANCE, TieBreak, Variable,
+    AggregateOutput, Antecedent, Combine, Controller, Defuzzifier, Fusion, MAXIMUM_TOLERANCE,
+    Operators, TieBreak, Variable, fuzzylite_defuzzify,
 };
 
 /// The decision for `inputs` (in input order), or the name of a NaN input.
@@ -25,7 +26,7 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
         .map(|b| {
             b.rules
                 .iter()
-                .map(|r| r.weight * truth(&r.antecedent, controller, &x))
+                .map(|r| r.weight * truth(&r.antecedent, &b.operators, controller, &x))
                 .collect()
         })
         .collect();
@@ -69,6 +70,12 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
             .collect()
     };
     match &controller.fusion {
+        Fusion::Aggregate {
+            behaviours,
+            outputs,
+        } => Ok(aggregate(
+            controller, behaviours, outputs, &strengths, &sampled,
+        )),
         Fusion::Lexicographic {
             priority,
             tolerance,
@@ -105,10 +112,9 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
                 if !active[b] {
                     return 0.0;
                 }
-                contexts
-                    .iter()
-                    .find(|c| c.behaviour == b)
-                    .map_or(1.0, |c| truth(&c.condition, controller, &x))
+                contexts.iter().find(|c| c.behaviour == b).map_or(1.0, |c| {
+                    truth(&c.condition, &Operators::default(), controller, &x)
+                })
             };
             Ok(controller
                 .outputs
@@ -193,21 +199,70 @@ fn nearest_zero(output: &Variable) -> f64 {
         .unwrap_or(0.0)
 }
 
-fn truth(antecedent: &Antecedent, controller: &Controller, x: &[f64]) -> f64 {
+/// The truth of a condition under a behaviour's operators (min and max by
+/// default, the paper's).
+fn truth(antecedent: &Antecedent, ops: &Operators, controller: &Controller, x: &[f64]) -> f64 {
     match antecedent {
         Antecedent::Is { input, term } => controller.inputs[*input].terms[*term]
             .shape
             .membership(x[*input]),
-        Antecedent::Not(inner) => 1.0 - truth(inner, controller, x),
+        Antecedent::Not(inner) => 1.0 - truth(inner, ops, controller, x),
+        Antecedent::Hedged(hedge, inner) => hedge.apply(truth(inner, ops, controller, x)),
         Antecedent::And(parts) => parts
             .iter()
-            .map(|p| truth(p, controller, x))
-            .fold(1.0, f64::min),
+            .map(|p| truth(p, ops, controller, x))
+            .fold(1.0, |a, b| ops.conjunction.apply(a, b)),
         Antecedent::Or(parts) => parts
             .iter()
-            .map(|p| truth(p, controller, x))
-            .fold(0.0, f64::max),
+            .map(|p| truth(p, ops, controller, x))
+            .fold(0.0, |a, b| ops.disjunction.apply(a, b)),
     }
+}
+
+/// A plain fuzzylite engine (`ir::aggregate`), without `lock_previous`:
+/// this evaluator keeps no state between decisions.
+fn aggregate(
+    controller: &Controller,
+    behaviours: &[usize],
+    outputs: &[AggregateOutput],
+    strengths: &[Vec<f64>],
+    sampled: &[Vec<Vec<f64>>],
+) -> Vec<f64> {
+    controller
+        .outputs
+        .iter()
+        .enumerate()
+        .map(|(o, output)| {
+            let settings = outputs[o];
+            let grid: Vec<f64> = (0..output.grid_len())
+                .map(|j| output.grid_point(j))
+                .collect();
+            let set: Vec<f64> = (0..grid.len())
+                .map(|j| {
+                    let mut value = 0.0;
+                    for &b in behaviours {
+                        let behaviour = &controller.behaviours[b];
+                        let implication = behaviour.operators.implication;
+                        for (rule, &h) in behaviour.rules.iter().zip(&strengths[b]) {
+                            for c in rule.consequents.iter().filter(|c| c.output == o) {
+                                let activated = implication.apply(h, sampled[o][c.term][j]);
+                                value = settings.aggregation.apply(value, activated);
+                            }
+                        }
+                    }
+                    value
+                })
+                .collect();
+            let mut value = fuzzylite_defuzzify(&grid, &set, settings.defuzzifier);
+            if value.is_nan() {
+                value = settings.default.unwrap_or(f64::NAN);
+            }
+            if settings.lock_range {
+                value = value.clamp(output.min, output.max);
+            }
+            value
+        })
+        .collect()
 }
 
 fn pick(output: &Variable, tiebreak: TieBreak, remaining: &[usize]) -> usize {

@@ -10,7 +10,10 @@ use crate::ir::{self, Antecedent, Controller, Fusion};
 use crate::membership::Shape;
 use serde::Serialize;
 
-pub use crate::ir::{Combine, Defuzzifier, MAXIMUM_TOLERANCE, TieBreak};
+pub use crate::ir::{
+    AggregateOutput, Combine, Defuzzifier, Hedge, MAXIMUM_TOLERANCE, Operators, SNorm, TNorm,
+    TieBreak, fuzzylite_defuzzify,
+};
 
 /// Bumped whenever the serialised tables change incompatibly.
 pub const TABLES_VERSION: u32 = 2;
@@ -31,6 +34,10 @@ pub struct Tables {
     /// The blend fusion, when the active fusion is one; `None` for lexicographic.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub blend: Option<Blend>,
+    /// The aggregate fusion (an imported fuzzylite engine), one entry per
+    /// output; `None` otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub aggregate: Option<Vec<AggregateOutput>>,
 }
 
 /// A blend fusion's tables (the formulas are in `ir::blend`).
@@ -59,6 +66,10 @@ pub struct Output {
     /// `grid[j] = min + j * step`.
     pub min: f64,
     pub step: f64,
+    /// The universe's upper end, for an imported engine's `lock-range`; the
+    /// grid says the rest, so the dump leaves it out.
+    #[serde(skip)]
+    pub max: f64,
     pub grid: Vec<f64>,
     /// The smallest distance between two grid values that counts as different,
     /// for the magnitude tie-break.
@@ -77,6 +88,9 @@ pub struct Output {
 pub struct Behaviour {
     pub name: String,
     pub threshold: f64,
+    /// The paper's min and max unless the behaviour was imported with others.
+    #[serde(skip_serializing_if = "is_default")]
+    pub operators: Operators,
     pub rules: Vec<Rule>,
     /// One entry per output the behaviour concludes on.
     pub outputs: Vec<OutputRules>,
@@ -104,6 +118,7 @@ pub enum Condition {
 pub enum Node {
     Term(usize),
     Not(Box<Node>),
+    Hedged(Hedge, Box<Node>),
     And(Vec<Node>),
     Or(Vec<Node>),
 }
@@ -147,7 +162,7 @@ pub fn compile(controller: &Controller) -> Tables {
             tiebreaks,
             ..
         } => (priority.clone(), *tolerance, tiebreaks.clone()),
-        Fusion::Blend { behaviours, .. } => (
+        Fusion::Blend { behaviours, .. } | Fusion::Aggregate { behaviours, .. } => (
             behaviours.clone(),
             0.0,
             vec![TieBreak::Largest; controller.outputs.len()],
@@ -170,8 +185,12 @@ pub fn compile(controller: &Controller) -> Tables {
         .iter()
         .map(|b| behaviour(b, controller.outputs.len(), &term_offset))
         .collect();
+    let aggregate = match &controller.fusion {
+        Fusion::Aggregate { outputs, .. } => Some(outputs.clone()),
+        _ => None,
+    };
     let blend = match &controller.fusion {
-        Fusion::Lexicographic { .. } => None,
+        Fusion::Lexicographic { .. } | Fusion::Aggregate { .. } => None,
         Fusion::Blend {
             contexts,
             combine,
@@ -197,7 +216,12 @@ pub fn compile(controller: &Controller) -> Tables {
         priority,
         tolerance,
         blend,
+        aggregate,
     }
+}
+
+fn is_default(operators: &Operators) -> bool {
+    *operators == Operators::default()
 }
 
 fn output(variable: &ir::Variable, tiebreak: TieBreak) -> Output {
@@ -206,6 +230,7 @@ fn output(variable: &ir::Variable, tiebreak: TieBreak) -> Output {
         name: variable.name.clone(),
         min: variable.min,
         step: variable.step.unwrap_or(0.0),
+        max: variable.max,
         grid: (0..points).map(|j| variable.grid_point(j)).collect(),
         resolution: variable.step.unwrap_or(0.0) * 1e-6,
         term_names: variable.terms.iter().map(|t| t.name.clone()).collect(),
@@ -253,6 +278,7 @@ fn behaviour(b: &ir::Behaviour, outputs: usize, term_offset: &dyn Fn(usize) -> u
     Behaviour {
         name: b.name.clone(),
         threshold: b.threshold,
+        operators: b.operators,
         rules,
         outputs: output_rules,
     }
@@ -269,6 +295,9 @@ fn node(antecedent: &Antecedent, term_offset: &dyn Fn(usize) -> usize) -> Node {
     match antecedent {
         Antecedent::Is { input, term } => Node::Term(term_offset(*input) + term),
         Antecedent::Not(inner) => Node::Not(Box::new(node(inner, term_offset))),
+        Antecedent::Hedged(hedge, inner) => {
+            Node::Hedged(*hedge, Box::new(node(inner, term_offset)))
+        }
         Antecedent::And(parts) => Node::And(parts.iter().map(|p| node(p, term_offset)).collect()),
         Antecedent::Or(parts) => Node::Or(parts.iter().map(|p| node(p, term_offset)).collect()),
     }
@@ -283,6 +312,17 @@ impl Condition {
             Condition::Expression(node) => node.truth(memberships),
         }
     }
+
+    /// The truth degree under other operators than min and max (imported
+    /// engines); `truth` is this with the defaults, kept apart as the hot path.
+    pub fn truth_with(&self, memberships: &[f64], operators: &Operators) -> f64 {
+        match self {
+            Condition::AllOf(terms) => terms
+                .iter()
+                .fold(1.0, |a, &t| operators.conjunction.apply(a, memberships[t])),
+            Condition::Expression(node) => node.truth_with(memberships, operators),
+        }
+    }
 }
 
 impl Node {
@@ -290,6 +330,7 @@ impl Node {
         match self {
             Node::Term(t) => memberships[*t],
             Node::Not(inner) => 1.0 - inner.truth(memberships),
+            Node::Hedged(hedge, inner) => hedge.apply(inner.truth(memberships)),
             Node::And(parts) => parts
                 .iter()
                 .map(|p| p.truth(memberships))
@@ -298,6 +339,24 @@ impl Node {
                 .iter()
                 .map(|p| p.truth(memberships))
                 .fold(0.0, f64::max),
+        }
+    }
+
+    pub fn truth_with(&self, memberships: &[f64], operators: &Operators) -> f64 {
+        match self {
+            Node::Term(t) => memberships[*t],
+            Node::Not(inner) => 1.0 - inner.truth_with(memberships, operators),
+            Node::Hedged(hedge, inner) => hedge.apply(inner.truth_with(memberships, operators)),
+            Node::And(parts) => parts.iter().fold(1.0, |a, p| {
+                operators
+                    .conjunction
+                    .apply(a, p.truth_with(memberships, operators))
+            }),
+            Node::Or(parts) => parts.iter().fold(0.0, |a, p| {
+                operators
+                    .disjunction
+                    .apply(a, p.truth_with(memberships, operators))
+            }),
         }
     }
 }

@@ -13,6 +13,7 @@
 //! trace uses it. The fast path (`range_fusion`) works on index ranges found
 //! from unimodal term tables (`unimodal`) and never builds the sets.
 
+mod aggregate;
 mod blend;
 mod footprint;
 mod fusion;
@@ -28,7 +29,7 @@ pub use trace::{
     StageOutcome, Trace,
 };
 
-use crate::compile::Tables;
+use crate::compile::{Operators, Tables};
 use range_fusion::{FastOutput, Objective, Scratch};
 use std::sync::Arc;
 
@@ -82,6 +83,8 @@ pub struct Engine {
     combined: Vec<f64>,
     /// Per output, the grid index nearest to 0 (a blend's output when nothing fires).
     zero_index: Vec<usize>,
+    /// Aggregate only: each output's last value, for `lock_previous`.
+    previous: Vec<f64>,
 }
 
 impl Engine {
@@ -128,6 +131,7 @@ impl Engine {
                 .iter()
                 .map(|o| blend::nearest_zero(&o.grid))
                 .collect(),
+            previous: vec![f64::NAN; outputs],
             tables,
         }
     }
@@ -141,6 +145,10 @@ impl Engine {
         self.fire(inputs)?;
         if self.tables.blend.is_some() {
             self.decide_blend();
+            return Ok(&self.decision);
+        }
+        if self.tables.aggregate.is_some() {
+            self.decide_aggregate();
             return Ok(&self.decision);
         }
         for output in 0..self.tables.outputs.len() {
@@ -164,6 +172,10 @@ impl Engine {
         self.fire(inputs)?;
         if self.tables.blend.is_some() {
             self.decide_blend();
+            return Ok(&self.decision);
+        }
+        if self.tables.aggregate.is_some() {
+            self.decide_aggregate();
             return Ok(&self.decision);
         }
         for output in 0..self.tables.outputs.len() {
@@ -209,6 +221,17 @@ impl Engine {
 
     /// One decision with everything that led to it.
     pub fn decide_traced(&mut self, inputs: &[f64]) -> Result<Trace, InputError> {
+        if self.tables.aggregate.is_some() {
+            // An imported engine's trace is its rules' strengths; there are no
+            // lexicographic stages or blend shares to show.
+            self.decide(inputs)?;
+            let outputs = self
+                .decision
+                .iter()
+                .map(|&v| (v, Vec::new(), None))
+                .collect();
+            return Ok(trace::build(self, inputs, outputs));
+        }
         self.fire(inputs)?;
         for output in 0..self.tables.outputs.len() {
             self.aggregate_output(output, false);
@@ -259,8 +282,15 @@ impl Engine {
         for (b, behaviour) in tables.behaviours.iter().enumerate() {
             let strengths = &mut self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
             let mut strongest = 0.0f64;
+            let plain = behaviour.operators == Operators::default();
             for (strength, rule) in strengths.iter_mut().zip(&behaviour.rules) {
-                *strength = rule.weight * rule.condition.truth(&self.memberships);
+                let truth = if plain {
+                    rule.condition.truth(&self.memberships)
+                } else {
+                    rule.condition
+                        .truth_with(&self.memberships, &behaviour.operators)
+                };
+                *strength = rule.weight * truth;
                 strongest = strongest.max(*strength);
             }
             self.max_strength[b] = strongest;

@@ -20,7 +20,9 @@ impl Controller {
         for fusion in fusions {
             match fusion {
                 Fusion::Lexicographic { priority, .. } => priority.retain(|&b| b != index),
-                Fusion::Blend { behaviours, .. } => behaviours.retain(|&b| b != index),
+                Fusion::Blend { behaviours, .. } | Fusion::Aggregate { behaviours, .. } => {
+                    behaviours.retain(|&b| b != index)
+                }
             }
         }
         Ok(())

@@ -319,6 +319,7 @@ impl Lowering {
         };
         self.terms_total += terms.len();
         let variable = Variable {
+            midpoints: None,
             name: decl.name.text.clone(),
             min,
             max,

@@ -5,13 +5,17 @@
 //! evaluator, importers and exporters). It knows nothing of pest; `lower` builds
 //! it from the syntax tree. Spans are kept for diagnostics but not serialised.
 
+mod aggregate;
 mod blend;
 mod disable;
 mod lower;
+mod norms;
 mod select;
 
+pub use aggregate::{AggregateOutput, fuzzylite_defuzzify};
 pub use blend::{Combine, Context, Defuzzifier, MAXIMUM_TOLERANCE, NamedFusion};
 pub use lower::lower;
+pub use norms::{Hedge, SNorm, TNorm};
 
 use crate::membership::Shape;
 use crate::source::Span;
@@ -50,6 +54,10 @@ pub struct Variable {
     /// The shared term set the terms came from, if any.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub term_set: Option<String>,
+    /// An output sampled fuzzylite's way: at the midpoints of this many equal
+    /// cells of the universe instead of `min, min + step, ...`.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub midpoints: Option<usize>,
     pub terms: Vec<Term>,
     #[serde(skip)]
     pub span: Span,
@@ -123,20 +131,6 @@ pub struct Operators {
     pub aggregation: SNorm,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum TNorm {
-    #[default]
-    Minimum,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum SNorm {
-    #[default]
-    Maximum,
-}
-
 /// One if-then rule. A table row is a conjunction of its non-don't-care cells.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rule {
@@ -166,6 +160,8 @@ pub enum Antecedent {
         term: usize,
     },
     Not(Box<Antecedent>),
+    /// A hedge applied to the truth of the part (imported rules only).
+    Hedged(Hedge, Box<Antecedent>),
     /// The minimum of the parts; an empty conjunction (a row of don't cares) is 1.
     And(Vec<Antecedent>),
     /// The maximum of the parts; an empty disjunction is 0.
@@ -224,6 +220,15 @@ pub enum Fusion {
         /// One per output, in output order.
         defuzzifiers: Vec<Defuzzifier>,
     },
+    /// A plain fuzzylite engine (imported): every behaviour's rules
+    /// aggregated per output, then defuzzified; the formulas are in
+    /// `ir::aggregate`.
+    Aggregate {
+        /// Behaviour indices that take part, in file order.
+        behaviours: Vec<usize>,
+        /// One per output, in output order.
+        outputs: Vec<AggregateOutput>,
+    },
 }
 
 impl Fusion {
@@ -232,7 +237,7 @@ impl Fusion {
     pub fn participants(&self) -> &[usize] {
         match self {
             Fusion::Lexicographic { priority, .. } => priority,
-            Fusion::Blend { behaviours, .. } => behaviours,
+            Fusion::Blend { behaviours, .. } | Fusion::Aggregate { behaviours, .. } => behaviours,
         }
     }
 
@@ -241,6 +246,7 @@ impl Fusion {
         match self {
             Fusion::Lexicographic { .. } => "lexicographic",
             Fusion::Blend { .. } => "blend",
+            Fusion::Aggregate { .. } => "aggregate",
         }
     }
 }
@@ -284,6 +290,9 @@ impl Variable {
     /// The number of grid points of an output's domain: min, min + step, ...
     /// up to max (a last partial step is dropped). 0 for inputs.
     pub fn grid_len(&self) -> usize {
+        if let Some(cells) = self.midpoints {
+            return cells;
+        }
         match self.step {
             Some(step) if step > 0.0 && self.max > self.min => {
                 // The epsilon keeps [0, 1.3] step 0.01 at 131 points despite rounding;
@@ -296,6 +305,10 @@ impl Variable {
 
     /// The value of grid point `index`.
     pub fn grid_point(&self, index: usize) -> f64 {
+        if let Some(cells) = self.midpoints {
+            // fuzzylite's `Op.midpoints`, operation for operation.
+            return self.min + (index as f64 + 0.5) * ((self.max - self.min) / cells as f64);
+        }
         self.min + index as f64 * self.step.unwrap_or(0.0)
     }
 

@@ -22,7 +22,7 @@ fn check(context: &Context) -> Vec<Finding> {
     // Narrowing is a lexicographic notion; a blend fusion has no tolerance.
     let tolerance = match &c.fusion {
         Fusion::Lexicographic { tolerance, .. } => Some(*tolerance),
-        Fusion::Blend { .. } => None,
+        Fusion::Blend { .. } | Fusion::Aggregate { .. } => None,
     };
     let mut findings = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {

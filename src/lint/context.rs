@@ -171,6 +171,8 @@ pub fn landmarks(shape: &Shape) -> Vec<f64> {
             vec![start, 0.5 * (start + end), end]
         }
         Shape::Singleton { at } => vec![at],
+        // The other shapes' breakpoints are their parameters.
+        shape => shape.parameters(),
     }
 }
 
@@ -354,7 +356,7 @@ pub fn covers(general: &[Option<usize>], specific: &[Option<usize>]) -> bool {
 pub fn mark_inputs(antecedent: &Antecedent, used: &mut [bool]) {
     match antecedent {
         Antecedent::Is { input, .. } => used[*input] = true,
-        Antecedent::Not(inner) => mark_inputs(inner, used),
+        Antecedent::Not(inner) | Antecedent::Hedged(_, inner) => mark_inputs(inner, used),
         Antecedent::And(parts) | Antecedent::Or(parts) => {
             parts.iter().for_each(|p| mark_inputs(p, used))
         }
@@ -368,7 +370,7 @@ pub fn context_conditions(controller: &Controller) -> impl Iterator<Item = &Ante
         .chain(controller.alternatives.iter().map(|a| &a.fusion))
         .flat_map(|fusion| match fusion {
             crate::ir::Fusion::Blend { contexts, .. } => contexts.as_slice(),
-            crate::ir::Fusion::Lexicographic { .. } => &[],
+            crate::ir::Fusion::Lexicographic { .. } | crate::ir::Fusion::Aggregate { .. } => &[],
         })
         .map(|context| &context.condition)
 }

@@ -23,7 +23,15 @@ fn peak(shape: &Shape) -> Option<(f64, f64)> {
         Shape::Triangle { b, .. } => Some((b, b)),
         Shape::Trapezoid { b, c, .. } => Some((b, c)),
         Shape::Singleton { at } => Some((at, at)),
-        Shape::Sigmoid { .. } | Shape::ZShape { .. } | Shape::SShape { .. } => None,
+        Shape::Rectangle { start, end } => Some((start.min(end), start.max(end))),
+        Shape::GaussianProduct {
+            center_a, center_b, ..
+        } => Some((center_a, center_b)),
+        Shape::Bell { center, .. } | Shape::Cosine { center, .. } | Shape::Spike { center, .. } => {
+            Some((center, center))
+        }
+        Shape::PiShape { b, c, .. } => Some((b, c)),
+        _ => None,
     }
 }
 
