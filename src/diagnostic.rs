@@ -202,6 +202,20 @@ pub enum Problem {
         message: String,
         help: String,
     },
+    /// An FLL construct bbfm cannot import (yet), named as the file writes it.
+    FllUnsupported {
+        construct: String,
+    },
+    /// A malformed FLL line: what was expected there.
+    FllSyntax {
+        expected: String,
+        found: String,
+    },
+    /// An FLL rule naming a variable or term the engine does not define.
+    FllUnknownName {
+        what: &'static str,
+        name: String,
+    },
     TooLarge {
         what: String,
         limit: usize,
@@ -275,6 +289,9 @@ impl Problem {
             MapInvalid { .. } => ("E0403", "map-invalid"),
             ControllersInvalid { .. } => ("E0404", "controllers-invalid"),
             TooLarge { .. } => ("E0209", "controller-too-large"),
+            FllUnsupported { .. } => ("E0501", "fll-unsupported"),
+            FllSyntax { .. } => ("E0502", "fll-syntax"),
+            FllUnknownName { .. } => ("E0503", "fll-unknown-name"),
         }
     }
 
@@ -624,6 +641,21 @@ impl Problem {
                     .to_string(),
                 "here".into(),
                 Some(help.clone()),
+            ),
+            FllUnsupported { construct } => (
+                format!("bbfm cannot import {construct} yet"),
+                "not supported".into(),
+                Some("the FLL subset bbfm reads is listed in README's `bbfm import`".into()),
+            ),
+            FllSyntax { expected, found } => (
+                format!("expected {expected}, found `{found}`"),
+                format!("expected {expected}"),
+                None,
+            ),
+            FllUnknownName { what, name } => (
+                format!("unknown {what} `{name}`"),
+                format!("no {what} of this name"),
+                None,
             ),
             TooLarge { what, limit } => (
                 format!("the controller has too many {what}: more than {limit}"),

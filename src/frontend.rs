@@ -28,11 +28,49 @@ impl Analysis {
 /// At most this many diagnostics are reported per file.
 pub const MAX_DIAGNOSTICS: usize = 500;
 
+/// The languages a controller file can be written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Bbfm,
+    /// fuzzylite's FLL, read by `interchange::fll`.
+    Fll,
+}
+
+impl Format {
+    /// The format a file name's extension says: `.fll` is FLL, anything else bbfm.
+    pub fn of(name: &str) -> Format {
+        if name.to_ascii_lowercase().ends_with(".fll") {
+            Format::Fll
+        } else {
+            Format::Bbfm
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Format> {
+        match name {
+            "bbfm" => Some(Format::Bbfm),
+            "fll" => Some(Format::Fll),
+            _ => None,
+        }
+    }
+}
+
 /// Parses, lowers and checks a file, collecting every diagnostic.
 pub fn analyse(source: &SourceFile) -> Analysis {
-    let (file, mut diagnostics) = parse(&source.text);
-    let (controller, names) = lower(&file);
-    diagnostics.extend(names);
+    analyse_as(source, Format::Bbfm)
+}
+
+/// `analyse` for a file in `format`.
+pub fn analyse_as(source: &SourceFile, format: Format) -> Analysis {
+    let (controller, mut diagnostics) = match format {
+        Format::Bbfm => {
+            let (file, mut diagnostics) = parse(&source.text);
+            let (controller, names) = lower(&file);
+            diagnostics.extend(names);
+            (controller, diagnostics)
+        }
+        Format::Fll => crate::interchange::fll::import(&source.text),
+    };
     diagnostics.extend(check(&controller));
     diagnostic::sort(&mut diagnostics);
     // A file of 100,000 broken lines needs no 100,000 messages.
@@ -68,7 +106,15 @@ pub fn compile_for_lint(analysis: &Analysis) -> Option<Tables> {
 
 /// The checked IR and its tables, or every diagnostic if there is an error.
 pub fn build(source: &SourceFile) -> Result<(Controller, Tables), Vec<Diagnostic>> {
-    let analysis = analyse(source);
+    build_as(source, Format::Bbfm)
+}
+
+/// `build` for a file in `format`.
+pub fn build_as(
+    source: &SourceFile,
+    format: Format,
+) -> Result<(Controller, Tables), Vec<Diagnostic>> {
+    let analysis = analyse_as(source, format);
     if analysis.has_errors() {
         return Err(analysis.diagnostics);
     }

@@ -13,6 +13,7 @@ pub mod compile;
 pub mod diagnostic;
 pub mod engine;
 pub mod frontend;
+pub mod interchange;
 pub mod ir;
 pub mod lint;
 pub mod membership;

@@ -15,7 +15,8 @@ pub fn run(files: &[PathBuf]) -> u8 {
                 continue;
             }
         };
-        let analysis = crate::frontend::analyse(&source);
+        let analysis =
+            crate::frontend::analyse_as(&source, crate::frontend::Format::of(&source.name));
         report(&source, &analysis.diagnostics);
         if analysis.has_errors() {
             code = code.max(INPUT_ERRORS);

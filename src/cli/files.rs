@@ -64,7 +64,7 @@ pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
 /// Reads, checks and compiles a rule file; reports and returns the exit code on failure.
 pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
     let source = read_source(path)?;
-    match crate::frontend::build(&source) {
+    match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
         Ok((controller, tables)) => Ok((source, controller, tables)),
         Err(diagnostics) => {
             report(&source, &diagnostics);

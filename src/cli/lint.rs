@@ -62,7 +62,7 @@ fn options(args: &LintArgs) -> Result<Options, String> {
 
 /// Front-end diagnostics and lint findings of one file.
 pub fn lint_file(source: &SourceFile, options: &Options) -> Vec<Diagnostic> {
-    let analysis = crate::frontend::analyse(source);
+    let analysis = crate::frontend::analyse_as(source, crate::frontend::Format::of(&source.name));
     let mut diagnostics = analysis.diagnostics.clone();
     if let Some(tables) = crate::frontend::compile_for_lint(&analysis) {
         diagnostics.extend(lint::lint(&analysis.controller, &tables, options));

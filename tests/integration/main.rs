@@ -6,6 +6,7 @@ mod blend;
 mod cli;
 mod common;
 mod compare;
+mod conformance;
 mod fast_path;
 mod fixtures;
 mod lint;

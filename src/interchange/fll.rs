@@ -1,0 +1,518 @@
+//! fuzzylite's FLL (`Engine:`, `InputVariable:`, `OutputVariable:`,
+//! `RuleBlock:` sections of `key: value` lines) into the IR. An engine
+//! becomes one behaviour per rule block under the aggregate fusion, with
+//! each output sampled at fuzzylite's midpoints. Every construct outside the
+//! supported subset is an error at its place; all of a file's errors come
+//! out in one run.
+
+use super::fll_rule::{self, Names};
+use super::fll_shape::{self, TermError};
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::ir::{
+    AggregateOutput, Behaviour, Controller, Defuzzifier, Fusion, IR_VERSION, Operators, Rule,
+    SNorm, TNorm, Term, Variable,
+};
+use crate::source::Span;
+
+/// fuzzylite's integration resolution when the file gives none.
+pub const DEFAULT_RESOLUTION: usize = 1000;
+
+/// One `key: value` line: the key, the value and where each is.
+#[derive(Clone, Copy)]
+struct Line<'a> {
+    key: &'a str,
+    key_span: Span,
+    value: &'a str,
+    value_start: usize,
+}
+
+impl Line<'_> {
+    fn value_span(&self) -> Span {
+        Span::new(self.value_start, self.value_start + self.value.len())
+    }
+
+    /// The whitespace-separated words of the value, each with its span.
+    fn words(&self) -> Vec<(&str, Span)> {
+        let mut words = Vec::new();
+        let mut rest = self.value;
+        let mut at = self.value_start;
+        while let Some(start) = rest.find(|c: char| !c.is_whitespace()) {
+            let tail = &rest[start..];
+            let len = tail.find(char::is_whitespace).unwrap_or(tail.len());
+            words.push((&tail[..len], Span::new(at + start, at + start + len)));
+            at += start + len;
+            rest = &tail[len..];
+        }
+        words
+    }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Section {
+    None,
+    Engine,
+    Input,
+    Output,
+    Block,
+}
+
+/// A rule block while it is read; rules wait until every variable is known.
+struct Block<'a> {
+    name: String,
+    span: Span,
+    operators: Operators,
+    rules: Vec<Line<'a>>,
+    conjunction_none: bool,
+    disjunction_none: bool,
+}
+
+struct Importer<'a> {
+    inputs: Vec<Variable>,
+    outputs: Vec<Variable>,
+    settings: Vec<AggregateOutput>,
+    blocks: Vec<Block<'a>>,
+    diagnostics: Vec<Diagnostic>,
+}
+
+/// Reads an FLL engine: the IR it could build and every problem found.
+pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
+    let mut importer = Importer {
+        inputs: Vec::new(),
+        outputs: Vec::new(),
+        settings: Vec::new(),
+        blocks: Vec::new(),
+        diagnostics: Vec::new(),
+    };
+    let mut section = Section::None;
+    let mut offset = 0;
+    for raw in text.split_inclusive('\n') {
+        let start = offset;
+        offset += raw.len();
+        let content = raw.split('#').next().unwrap_or("").trim_end();
+        let indent = content.len() - content.trim_start().len();
+        let content = content.trim_start();
+        if content.is_empty() {
+            continue;
+        }
+        let key_start = start + indent;
+        let Some(colon) = content.find(':') else {
+            importer.error(
+                Problem::FllSyntax {
+                    expected: "`key: value`".into(),
+                    found: content.into(),
+                },
+                Span::new(key_start, key_start + content.len()),
+            );
+            continue;
+        };
+        let value = &content[colon + 1..];
+        let trimmed = value.trim_start();
+        let line = Line {
+            key: &content[..colon],
+            key_span: Span::new(key_start, key_start + colon),
+            value: trimmed.trim_end(),
+            value_start: key_start + colon + 1 + (value.len() - trimmed.len()),
+        };
+        section = importer.line(section, line);
+    }
+    importer.finish()
+}
+
+impl<'a> Importer<'a> {
+    fn error(&mut self, problem: Problem, span: Span) {
+        self.diagnostics.push(problem.at(span));
+    }
+
+    fn unsupported(&mut self, construct: String, span: Span) {
+        self.error(Problem::FllUnsupported { construct }, span);
+    }
+
+    fn expected(&mut self, expected: &str, line: &Line) {
+        self.error(
+            Problem::FllSyntax {
+                expected: expected.into(),
+                found: line.value.into(),
+            },
+            line.value_span(),
+        );
+    }
+
+    /// Reads one line in `section`; returns the section after it.
+    fn line(&mut self, section: Section, line: Line<'a>) -> Section {
+        match line.key {
+            "Engine" => return Section::Engine,
+            "InputVariable" | "OutputVariable" => {
+                let variable = Variable {
+                    name: line.value.to_string(),
+                    min: 0.0,
+                    max: 1.0,
+                    step: None,
+                    term_set: None,
+                    midpoints: None,
+                    terms: Vec::new(),
+                    span: line.value_span(),
+                    universe_span: line.value_span(),
+                    step_span: line.value_span(),
+                };
+                if line.key == "InputVariable" {
+                    self.inputs.push(variable);
+                    return Section::Input;
+                }
+                self.outputs.push(Variable {
+                    step: Some(1.0 / DEFAULT_RESOLUTION as f64),
+                    midpoints: Some(DEFAULT_RESOLUTION),
+                    ..variable
+                });
+                self.settings.push(AggregateOutput {
+                    aggregation: SNorm::Maximum,
+                    defuzzifier: Defuzzifier::Centroid,
+                    default: None,
+                    lock_previous: false,
+                    lock_range: false,
+                });
+                return Section::Output;
+            }
+            "RuleBlock" => {
+                self.blocks.push(Block {
+                    name: match line.value {
+                        "" => format!("block{}", self.blocks.len() + 1),
+                        name => name.to_string(),
+                    },
+                    span: line.key_span,
+                    operators: Operators::default(),
+                    rules: Vec::new(),
+                    conjunction_none: true,
+                    disjunction_none: true,
+                });
+                return Section::Block;
+            }
+            "description" => return section,
+            _ => {}
+        }
+        match (section, line.key) {
+            (Section::Input | Section::Output, _) => self.variable_line(section, line),
+            (Section::Block, _) => self.block_line(line),
+            (Section::Engine, key) | (Section::None, key) => self.unsupported(
+                format!("`{key}` outside a variable or rule block"),
+                line.key_span,
+            ),
+        }
+        section
+    }
+
+    fn variable_line(&mut self, section: Section, line: Line<'a>) {
+        let output = section == Section::Output;
+        let variable = if output {
+            self.outputs.last_mut()
+        } else {
+            self.inputs.last_mut()
+        }
+        .expect("a section has its variable");
+        match line.key {
+            "enabled" => self.enabled(&line),
+            "range" => match numbers(&line)[..] {
+                [Some(min), Some(max)] => {
+                    variable.min = min;
+                    variable.max = max;
+                    variable.universe_span = line.value_span();
+                    if output {
+                        let cells = variable.midpoints.unwrap_or(DEFAULT_RESOLUTION);
+                        variable.step = Some((max - min) / cells as f64);
+                    }
+                }
+                _ => self.expected("two numbers", &line),
+            },
+            "lock-range" => match (boolean(&line), output) {
+                (Some(lock), true) => {
+                    self.settings.last_mut().expect("an output").lock_range = lock
+                }
+                // Inputs are clamped to their range by bbfm's engine in any case.
+                (Some(_), false) => {}
+                (None, _) => self.expected("`true` or `false`", &line),
+            },
+            "term" => self.term(output, &line),
+            "aggregation" if output => match snorm(line.value) {
+                Some(s) => self.settings.last_mut().expect("an output").aggregation = s,
+                None if line.value == "none" => {}
+                None => self.unsupported(
+                    format!("the aggregation `{}`", line.value),
+                    line.value_span(),
+                ),
+            },
+            "defuzzifier" if output => self.defuzzifier(&line),
+            "default" if output => match line.value.parse::<f64>() {
+                Ok(value) => {
+                    self.settings.last_mut().expect("an output").default =
+                        (!value.is_nan()).then_some(value)
+                }
+                Err(_) => self.expected("a number", &line),
+            },
+            "lock-previous" if output => match boolean(&line) {
+                Some(lock) => self.settings.last_mut().expect("an output").lock_previous = lock,
+                None => self.expected("`true` or `false`", &line),
+            },
+            key => self.unsupported(format!("`{key}` in a variable"), line.key_span),
+        }
+    }
+
+    fn enabled(&mut self, line: &Line) {
+        match boolean(line) {
+            Some(true) => {}
+            Some(false) => self.unsupported(
+                "a disabled variable or rule block".into(),
+                line.value_span(),
+            ),
+            None => self.expected("`true` or `false`", line),
+        }
+    }
+
+    fn term(&mut self, output: bool, line: &Line) {
+        let words = line.words();
+        let (Some(&(name, name_span)), Some(&(kind, kind_span))) = (words.first(), words.get(1))
+        else {
+            self.expected("a term name and shape", line);
+            return;
+        };
+        // A function term's parameters are a formula, not numbers: name the shape.
+        if fll_shape::shape(kind, &[]) == Err(TermError::Unsupported) {
+            return self.unsupported(format!("the term shape `{kind}`"), kind_span);
+        }
+        let mut parameters = Vec::new();
+        for &(word, span) in &words[2..] {
+            match word.parse::<f64>() {
+                Ok(value) => parameters.push(value),
+                Err(_) => {
+                    self.error(
+                        Problem::FllSyntax {
+                            expected: "a number".into(),
+                            found: word.into(),
+                        },
+                        span,
+                    );
+                    return;
+                }
+            }
+        }
+        let shape = match fll_shape::shape(kind, &parameters) {
+            Ok(shape) => shape,
+            Err(TermError::Unsupported) => {
+                return self.unsupported(format!("the term shape `{kind}`"), kind_span);
+            }
+            Err(TermError::Height) => {
+                return self.unsupported("a term height other than 1".into(), line.value_span());
+            }
+            Err(TermError::Arity(arity)) => {
+                return self.error(
+                    Problem::FllSyntax {
+                        expected: format!("{arity} parameters for `{kind}`"),
+                        found: words[2..].iter().map(|w| w.0).collect::<Vec<_>>().join(" "),
+                    },
+                    line.value_span(),
+                );
+            }
+        };
+        let variable = if output {
+            self.outputs.last_mut()
+        } else {
+            self.inputs.last_mut()
+        }
+        .expect("a section has its variable");
+        variable.terms.push(Term {
+            name: name.to_string(),
+            shape,
+            span: name_span,
+            args_span: line.value_span(),
+            param_spans: words[2..].iter().map(|w| w.1).collect(),
+        });
+    }
+
+    fn defuzzifier(&mut self, line: &Line) {
+        let words = line.words();
+        let method = match words.first().map(|w| w.0) {
+            Some("Centroid") => Defuzzifier::Centroid,
+            Some("Bisector") => Defuzzifier::Bisector,
+            Some("MeanOfMaximum") => Defuzzifier::MeanOfMaximum,
+            Some("SmallestOfMaximum") => Defuzzifier::SmallestOfMaximum,
+            Some("LargestOfMaximum") => Defuzzifier::LargestOfMaximum,
+            Some(other) => {
+                let span = words[0].1;
+                return self.unsupported(format!("the defuzzifier `{other}`"), span);
+            }
+            None => return self.expected("a defuzzifier", line),
+        };
+        let resolution = match words.get(1) {
+            None => DEFAULT_RESOLUTION,
+            Some(&(word, span)) => match word.parse::<usize>() {
+                Ok(r) if (1..=crate::diagnostic::MAX_GRID_POINTS).contains(&r) => r,
+                _ => {
+                    return self.error(
+                        Problem::FllSyntax {
+                            expected: "a resolution (a positive whole number)".into(),
+                            found: word.into(),
+                        },
+                        span,
+                    );
+                }
+            },
+        };
+        self.settings.last_mut().expect("an output").defuzzifier = method;
+        let variable = self.outputs.last_mut().expect("an output");
+        variable.midpoints = Some(resolution);
+        variable.step = Some((variable.max - variable.min) / resolution as f64);
+    }
+
+    fn block_line(&mut self, line: Line<'a>) {
+        let block = self.blocks.last_mut().expect("a rule block");
+        match line.key {
+            "enabled" => self.enabled(&line),
+            "conjunction" | "implication" => match (tnorm(line.value), line.value) {
+                (Some(t), _) if line.key == "conjunction" => {
+                    block.operators.conjunction = t;
+                    block.conjunction_none = false;
+                }
+                (Some(t), _) => block.operators.implication = t,
+                (None, "none") => {}
+                (None, name) => {
+                    self.unsupported(format!("the {} `{name}`", line.key), line.value_span())
+                }
+            },
+            "disjunction" => match snorm(line.value) {
+                Some(s) => {
+                    block.operators.disjunction = s;
+                    block.disjunction_none = false;
+                }
+                None if line.value == "none" => {}
+                None => self.unsupported(
+                    format!("the disjunction `{}`", line.value),
+                    line.value_span(),
+                ),
+            },
+            "activation" => {
+                if line.value != "General" {
+                    self.unsupported(
+                        format!("the activation `{}`", line.value),
+                        line.value_span(),
+                    );
+                }
+            }
+            "rule" => block.rules.push(line),
+            key => self.unsupported(format!("`{key}` in a rule block"), line.key_span),
+        }
+    }
+
+    fn finish(mut self) -> (Controller, Vec<Diagnostic>) {
+        let names = Names {
+            inputs: &self.inputs,
+            outputs: &self.outputs,
+        };
+        let mut behaviours = Vec::new();
+        for block in &self.blocks {
+            let mut rules = Vec::new();
+            for line in &block.rules {
+                match fll_rule::parse(line.value, line.value_start, &names) {
+                    Ok(parsed) => {
+                        if needs(&parsed.antecedent, true) && block.conjunction_none
+                            || needs(&parsed.antecedent, false) && block.disjunction_none
+                        {
+                            self.diagnostics.push(
+                                Problem::FllUnsupported {
+                                    construct: "`and` or `or` in a block whose operator is `none`"
+                                        .into(),
+                                }
+                                .at(line.value_span()),
+                            );
+                        }
+                        rules.push(Rule {
+                            label: format!("#{}", rules.len() + 1),
+                            antecedent: parsed.antecedent,
+                            consequents: parsed.consequents,
+                            weight: parsed.weight,
+                            allow: Vec::new(),
+                            span: line.value_span(),
+                            weight_span: parsed.weight_span,
+                        });
+                    }
+                    Err(diagnostic) => self.diagnostics.push(diagnostic),
+                }
+            }
+            behaviours.push(Behaviour {
+                name: block.name.clone(),
+                threshold: 0.0,
+                operators: block.operators,
+                rules,
+                // An imported engine is judged by fuzzylite's rules, not bbfm's coverage lint.
+                partial: true,
+                allow: Vec::new(),
+                span: block.span,
+                threshold_span: block.span,
+            });
+        }
+        let controller = Controller {
+            version: IR_VERSION,
+            inputs: self.inputs,
+            outputs: self.outputs,
+            fusion: Fusion::Aggregate {
+                behaviours: (0..behaviours.len()).collect(),
+                outputs: self.settings,
+            },
+            behaviours,
+            alternatives: Vec::new(),
+            selected: None,
+        };
+        (controller, self.diagnostics)
+    }
+}
+
+/// Whether the condition combines parts with `and` (or with `or`).
+fn needs(antecedent: &crate::ir::Antecedent, and: bool) -> bool {
+    use crate::ir::Antecedent::*;
+    match antecedent {
+        Is { .. } => false,
+        Not(inner) | Hedged(_, inner) => needs(inner, and),
+        And(parts) => (and && parts.len() > 1) || parts.iter().any(|p| needs(p, and)),
+        Or(parts) => (!and && parts.len() > 1) || parts.iter().any(|p| needs(p, and)),
+    }
+}
+
+fn numbers(line: &Line) -> Vec<Option<f64>> {
+    line.words().iter().map(|(w, _)| w.parse().ok()).collect()
+}
+
+fn boolean(line: &Line) -> Option<bool> {
+    match line.value {
+        "true" => Some(true),
+        "false" => Some(false),
+        _ => None,
+    }
+}
+
+fn tnorm(name: &str) -> Option<TNorm> {
+    Some(match name {
+        "Minimum" => TNorm::Minimum,
+        "AlgebraicProduct" => TNorm::AlgebraicProduct,
+        "BoundedDifference" => TNorm::BoundedDifference,
+        "DrasticProduct" => TNorm::DrasticProduct,
+        "EinsteinProduct" => TNorm::EinsteinProduct,
+        "HamacherProduct" => TNorm::HamacherProduct,
+        "NilpotentMinimum" => TNorm::NilpotentMinimum,
+        _ => return None,
+    })
+}
+
+fn snorm(name: &str) -> Option<SNorm> {
+    Some(match name {
+        "Maximum" => SNorm::Maximum,
+        "AlgebraicSum" => SNorm::AlgebraicSum,
+        "BoundedSum" => SNorm::BoundedSum,
+        "DrasticSum" => SNorm::DrasticSum,
+        "EinsteinSum" => SNorm::EinsteinSum,
+        "HamacherSum" => SNorm::HamacherSum,
+        "NilpotentMaximum" => SNorm::NilpotentMaximum,
+        "NormalizedSum" => SNorm::NormalizedSum,
+        "UnboundedSum" => SNorm::UnboundedSum,
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests;

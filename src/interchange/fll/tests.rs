@@ -1,0 +1,91 @@
+use super::*;
+
+const DIMMER: &str = "Engine: SimpleDimmer
+InputVariable: Ambient
+  enabled: true
+  range: 0.000 1.000
+  term: DARK Triangle 0.000 0.250 0.500
+  term: BRIGHT Triangle 0.500 0.750 1.000
+OutputVariable: Power
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  term: LOW Triangle 0.000 0.250 0.500
+  term: HIGH Triangle 0.500 0.750 1.000
+RuleBlock:
+  conjunction: none
+  implication: Minimum
+  activation: General
+  rule: if Ambient is very DARK then Power is HIGH with 0.5
+  rule: if Ambient is not BRIGHT then Power is LOW
+";
+
+#[test]
+fn a_simple_engine_imports() {
+    let (controller, diagnostics) = import(DIMMER);
+    assert!(diagnostics.is_empty(), "{diagnostics:?}");
+    assert_eq!(controller.inputs[0].terms.len(), 2);
+    assert_eq!(controller.outputs[0].grid_len(), 200);
+    assert_eq!(controller.outputs[0].grid_point(0), 0.0025);
+    let rules = &controller.behaviours[0].rules;
+    assert_eq!(rules[0].weight, 0.5);
+    assert!(matches!(
+        rules[0].antecedent,
+        crate::ir::Antecedent::Hedged(..)
+    ));
+    assert!(matches!(
+        rules[1].antecedent,
+        crate::ir::Antecedent::Not(..)
+    ));
+}
+
+#[test]
+fn every_unsupported_construct_is_named_at_its_place() {
+    let text = DIMMER
+        .replace("Centroid 200", "WeightedAverage")
+        .replace(
+            "term: LOW Triangle 0.000 0.250 0.500",
+            "term: LOW Linear 1 2",
+        )
+        .replace("activation: General", "activation: Threshold > 0.5");
+    let (_, diagnostics) = import(&text);
+    let codes: Vec<(&str, String)> = diagnostics
+        .iter()
+        .map(|d| (d.code, d.message.clone()))
+        .collect();
+    assert_eq!(
+        codes,
+        vec![
+            (
+                "E0501",
+                "bbfm cannot import the defuzzifier `WeightedAverage` yet".into()
+            ),
+            (
+                "E0501",
+                "bbfm cannot import the term shape `Linear` yet".into()
+            ),
+            (
+                "E0501",
+                "bbfm cannot import the activation `Threshold > 0.5` yet".into()
+            ),
+            ("E0503", "unknown term `Power.LOW`".into()),
+        ]
+    );
+    let at = diagnostics[1].span.start;
+    assert_eq!(&text[at..at + 6], "Linear");
+}
+
+#[test]
+fn garbage_never_panics() {
+    for text in [
+        "",
+        ":",
+        "rule: if",
+        "InputVariable: x\nrange: a b\nterm: T",
+        "RuleBlock:\nrule: if ( x is",
+        "term: a b c",
+    ] {
+        let _ = import(text);
+    }
+}

@@ -1,0 +1,273 @@
+//! One FLL rule, `if A then B [with W]`, into the IR's antecedent,
+//! consequents and weight. `and` binds tighter than `or`, as in fuzzylite;
+//! hedges apply right to left (`not very T` is `not (very T)`).
+
+// A rule fails at most once, so a large error costs nothing worth boxing.
+#![allow(clippy::result_large_err)]
+
+use crate::diagnostic::{Diagnostic, Problem};
+use crate::ir::{Antecedent, Consequent, Hedge, Variable};
+use crate::source::Span;
+
+/// A word of the rule with its place in the file.
+#[derive(Debug, Clone, Copy)]
+struct Token<'a> {
+    text: &'a str,
+    span: Span,
+}
+
+/// What the rule parser needs to know of the engine.
+pub struct Names<'a> {
+    pub inputs: &'a [Variable],
+    pub outputs: &'a [Variable],
+}
+
+/// A parsed rule.
+pub struct ParsedRule {
+    pub antecedent: Antecedent,
+    pub consequents: Vec<Consequent>,
+    pub weight: f64,
+    pub weight_span: Span,
+}
+
+/// Parses the rule text `text`, which starts at byte `offset` of the file.
+pub fn parse(text: &str, offset: usize, names: &Names) -> Result<ParsedRule, Diagnostic> {
+    let tokens = tokenize(text, offset);
+    let mut parser = Parser {
+        tokens,
+        at: 0,
+        names,
+        end: Span::new(offset + text.len(), offset + text.len()),
+    };
+    parser.expect("if")?;
+    let antecedent = parser.disjunction()?;
+    parser.expect("then")?;
+    let mut consequents = vec![parser.conclusion()?];
+    while parser.eat("and") {
+        consequents.push(parser.conclusion()?);
+    }
+    let (mut weight, mut weight_span) = (1.0, Span::default());
+    if parser.eat("with") {
+        let token = parser.next("a weight")?;
+        weight = token.text.parse().map_err(|_| syntax("a weight", token))?;
+        weight_span = token.span;
+    }
+    if let Some(token) = parser.peek() {
+        return Err(syntax("the end of the rule", token));
+    }
+    Ok(ParsedRule {
+        antecedent,
+        consequents,
+        weight,
+        weight_span,
+    })
+}
+
+fn tokenize(text: &str, offset: usize) -> Vec<Token<'_>> {
+    let mut tokens = Vec::new();
+    let mut start = None;
+    for (i, c) in text
+        .char_indices()
+        .chain(std::iter::once((text.len(), ' ')))
+    {
+        let parenthesis = c == '(' || c == ')';
+        if c.is_whitespace() || parenthesis {
+            if let Some(s) = start.take() {
+                tokens.push(Token {
+                    text: &text[s..i],
+                    span: Span::new(offset + s, offset + i),
+                });
+            }
+            if parenthesis {
+                tokens.push(Token {
+                    text: &text[i..i + 1],
+                    span: Span::new(offset + i, offset + i + 1),
+                });
+            }
+        } else if start.is_none() {
+            start = Some(i);
+        }
+    }
+    tokens
+}
+
+fn syntax(expected: &str, token: Token) -> Diagnostic {
+    Problem::FllSyntax {
+        expected: expected.into(),
+        found: token.text.into(),
+    }
+    .at(token.span)
+}
+
+fn hedge(word: &str) -> Option<Option<Hedge>> {
+    Some(match word {
+        "not" => None,
+        "very" => Some(Hedge::Very),
+        "somewhat" => Some(Hedge::Somewhat),
+        "extremely" => Some(Hedge::Extremely),
+        "seldom" => Some(Hedge::Seldom),
+        _ => return None,
+    })
+}
+
+struct Parser<'a, 'n> {
+    tokens: Vec<Token<'a>>,
+    at: usize,
+    names: &'n Names<'n>,
+    end: Span,
+}
+
+impl<'a> Parser<'a, '_> {
+    fn peek(&self) -> Option<Token<'a>> {
+        self.tokens.get(self.at).copied()
+    }
+
+    fn next(&mut self, expected: &str) -> Result<Token<'a>, Diagnostic> {
+        let token = self.peek().ok_or_else(|| {
+            Problem::FllSyntax {
+                expected: expected.into(),
+                found: "the end of the line".into(),
+            }
+            .at(self.end)
+        })?;
+        self.at += 1;
+        Ok(token)
+    }
+
+    fn eat(&mut self, word: &str) -> bool {
+        let found = self.peek().is_some_and(|t| t.text == word);
+        self.at += usize::from(found);
+        found
+    }
+
+    fn expect(&mut self, word: &str) -> Result<(), Diagnostic> {
+        let token = self.next(&format!("`{word}`"))?;
+        if token.text == word {
+            Ok(())
+        } else {
+            Err(syntax(&format!("`{word}`"), token))
+        }
+    }
+
+    fn disjunction(&mut self) -> Result<Antecedent, Diagnostic> {
+        let mut parts = vec![self.conjunction()?];
+        while self.eat("or") {
+            parts.push(self.conjunction()?);
+        }
+        Ok(if parts.len() == 1 {
+            parts.remove(0)
+        } else {
+            Antecedent::Or(parts)
+        })
+    }
+
+    fn conjunction(&mut self) -> Result<Antecedent, Diagnostic> {
+        let mut parts = vec![self.primary()?];
+        while self.eat("and") {
+            parts.push(self.primary()?);
+        }
+        Ok(if parts.len() == 1 {
+            parts.remove(0)
+        } else {
+            Antecedent::And(parts)
+        })
+    }
+
+    fn primary(&mut self) -> Result<Antecedent, Diagnostic> {
+        if self.eat("(") {
+            let inner = self.disjunction()?;
+            self.expect(")")?;
+            return Ok(inner);
+        }
+        let variable = self.next("a variable")?;
+        let Some(input) = self
+            .names
+            .inputs
+            .iter()
+            .position(|v| v.name == variable.text)
+        else {
+            let output = self.names.outputs.iter().any(|v| v.name == variable.text);
+            return Err(if output {
+                Problem::FllUnsupported {
+                    construct: "an output variable in a rule's condition".into(),
+                }
+                .at(variable.span)
+            } else {
+                Problem::FllUnknownName {
+                    what: "input variable",
+                    name: variable.text.into(),
+                }
+                .at(variable.span)
+            });
+        };
+        self.expect("is")?;
+        let mut hedges = Vec::new();
+        loop {
+            let token = self.next("a term")?;
+            if let Some(h) = hedge(token.text) {
+                hedges.push(h);
+                continue;
+            }
+            let mut condition = if token.text == "any" {
+                // fuzzylite's `any` is 1 whatever the input: an empty conjunction.
+                Antecedent::And(Vec::new())
+            } else {
+                let terms = &self.names.inputs[input].terms;
+                let term = terms
+                    .iter()
+                    .position(|t| t.name == token.text)
+                    .ok_or_else(|| {
+                        Problem::FllUnknownName {
+                            what: "term",
+                            name: format!("{}.{}", variable.text, token.text),
+                        }
+                        .at(token.span)
+                    })?;
+                Antecedent::Is { input, term }
+            };
+            for h in hedges.into_iter().rev() {
+                condition = match h {
+                    None => Antecedent::Not(Box::new(condition)),
+                    Some(h) => Antecedent::Hedged(h, Box::new(condition)),
+                };
+            }
+            return Ok(condition);
+        }
+    }
+
+    fn conclusion(&mut self) -> Result<Consequent, Diagnostic> {
+        let variable = self.next("an output variable")?;
+        let output = self
+            .names
+            .outputs
+            .iter()
+            .position(|v| v.name == variable.text)
+            .ok_or_else(|| {
+                Problem::FllUnknownName {
+                    what: "output variable",
+                    name: variable.text.into(),
+                }
+                .at(variable.span)
+            })?;
+        self.expect("is")?;
+        let token = self.next("a term")?;
+        if hedge(token.text).is_some() || token.text == "any" {
+            return Err(Problem::FllUnsupported {
+                construct: format!("the hedge `{}` in a conclusion", token.text),
+            }
+            .at(token.span));
+        }
+        let terms = &self.names.outputs[output].terms;
+        let term = terms
+            .iter()
+            .position(|t| t.name == token.text)
+            .ok_or_else(|| {
+                Problem::FllUnknownName {
+                    what: "term",
+                    name: format!("{}.{}", variable.text, token.text),
+                }
+                .at(token.span)
+            })?;
+        Ok(Consequent { output, term })
+    }
+}

@@ -1,0 +1,139 @@
+//! fuzzylite term names and parameter orders -> bbfm shapes.
+
+use crate::membership::Shape;
+
+/// Why an FLL term could not become a shape.
+#[derive(Debug, PartialEq)]
+pub enum TermError {
+    /// A shape bbfm does not have (a function term, an arc, ...).
+    Unsupported,
+    /// The number of parameters fuzzylite's shape takes, without its height.
+    Arity(usize),
+    /// A height other than 1 (fuzzylite's optional last parameter).
+    Height,
+}
+
+/// The shape of `term: NAME SHAPE PARAMS...` in fuzzylite's parameter order.
+pub fn shape(name: &str, p: &[f64]) -> Result<Shape, TermError> {
+    let arity = match name {
+        "Constant" => 1,
+        "Rectangle" | "Gaussian" | "Sigmoid" | "SShape" | "ZShape" | "Ramp" | "Cosine"
+        | "Concave" | "Spike" | "Binary" => 2,
+        "Triangle" | "Bell" => 3,
+        "Trapezoid" | "GaussianProduct" | "SigmoidDifference" | "SigmoidProduct" | "PiShape" => 4,
+        _ => return Err(TermError::Unsupported),
+    };
+    let height_given = name != "Constant" && p.len() == arity + 1;
+    if p.len() != arity && !height_given {
+        return Err(TermError::Arity(arity));
+    }
+    if height_given && p[arity] != 1.0 {
+        return Err(TermError::Height);
+    }
+    Ok(match name {
+        "Constant" => Shape::Constant { value: p[0] },
+        "Rectangle" => Shape::Rectangle {
+            start: p[0],
+            end: p[1],
+        },
+        "Gaussian" => Shape::Gaussian {
+            center: p[0],
+            sigma: p[1],
+        },
+        "Sigmoid" => Shape::Sigmoid {
+            inflection: p[0],
+            slope: p[1],
+        },
+        "SShape" => Shape::SShape {
+            start: p[0],
+            end: p[1],
+        },
+        "ZShape" => Shape::ZShape {
+            start: p[0],
+            end: p[1],
+        },
+        "Ramp" => Shape::Ramp {
+            start: p[0],
+            end: p[1],
+        },
+        "Cosine" => Shape::Cosine {
+            center: p[0],
+            width: p[1],
+        },
+        "Concave" => Shape::Concave {
+            inflection: p[0],
+            end: p[1],
+        },
+        "Spike" => Shape::Spike {
+            center: p[0],
+            width: p[1],
+        },
+        "Binary" => Shape::Binary {
+            start: p[0],
+            direction: p[1],
+        },
+        "Triangle" => Shape::Triangle {
+            a: p[0],
+            b: p[1],
+            c: p[2],
+        },
+        "Bell" => Shape::Bell {
+            center: p[0],
+            width: p[1],
+            slope: p[2],
+        },
+        "Trapezoid" => Shape::Trapezoid {
+            a: p[0],
+            b: p[1],
+            c: p[2],
+            d: p[3],
+        },
+        "GaussianProduct" => Shape::GaussianProduct {
+            center_a: p[0],
+            sigma_a: p[1],
+            center_b: p[2],
+            sigma_b: p[3],
+        },
+        "SigmoidDifference" => Shape::SigmoidDifference {
+            left: p[0],
+            rising: p[1],
+            falling: p[2],
+            right: p[3],
+        },
+        "SigmoidProduct" => Shape::SigmoidProduct {
+            left: p[0],
+            rising: p[1],
+            falling: p[2],
+            right: p[3],
+        },
+        _ => Shape::PiShape {
+            a: p[0],
+            b: p[1],
+            c: p[2],
+            d: p[3],
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_follow_fuzzylite_order() {
+        assert_eq!(
+            shape("Sigmoid", &[0.5, 10.0]),
+            Ok(Shape::Sigmoid {
+                slope: 10.0,
+                inflection: 0.5
+            })
+        );
+        assert_eq!(shape("Triangle", &[0.0, 1.0]), Err(TermError::Arity(3)));
+        assert_eq!(
+            shape("Triangle", &[0.0, 1.0, 2.0, 0.5]),
+            Err(TermError::Height)
+        );
+        assert!(shape("Triangle", &[0.0, 1.0, 2.0, 1.0]).is_ok());
+        assert_eq!(shape("Linear", &[1.0]), Err(TermError::Unsupported));
+    }
+}
