@@ -15,7 +15,7 @@
 use super::c_conditions::{contexts, rule_strengths};
 use super::c_literal::{comment_text, is_identifier};
 use super::c_tables::ArrayWriter;
-use crate::compile::{Combine, Defuzzifier, MAXIMUM_TOLERANCE, Tables, TieBreak};
+use crate::compile::{Combine, Condition, Defuzzifier, MAXIMUM_TOLERANCE, Node, Tables, TieBreak};
 use crate::membership::Shape;
 use std::fmt::Write as _;
 
@@ -49,6 +49,8 @@ pub struct Header {
 pub enum ExportError {
     /// The prefix is not a C identifier.
     Prefix(String),
+    /// A construct the C runtime does not implement yet.
+    Unsupported(String),
 }
 
 impl std::fmt::Display for ExportError {
@@ -57,6 +59,10 @@ impl std::fmt::Display for ExportError {
             ExportError::Prefix(prefix) => write!(
                 f,
                 "prefix `{prefix}` is not a C identifier (letters, digits and `_`, not starting with a digit)"
+            ),
+            ExportError::Unsupported(what) => write!(
+                f,
+                "the C export does not support {what} yet: it covers the lexicographic and blend fusions with min/max operators, no hedges, and input terms of the shapes gaussian, sigmoid, triangle, trapezoid, zshape, sshape and singleton"
             ),
         }
     }
@@ -69,6 +75,7 @@ pub fn header(tables: &Tables, options: &Options) -> Result<Header, ExportError>
     if !is_identifier(&options.prefix) {
         return Err(ExportError::Prefix(options.prefix.clone()));
     }
+    supported(tables)?;
     let sizes = Sizes::of(tables);
     let mut arrays = ArrayWriter::default();
     write_tables(tables, &mut arrays);
@@ -281,15 +288,60 @@ const SHAPE_CODES: [(&str, usize); 7] = [
     ("SINGLETON", 6),
 ];
 
-fn shape_code(shape: &Shape) -> usize {
+/// The C runtime's code for an input term's shape; `None` for the shapes it
+/// does not implement (output terms are sampled, so their shape never matters).
+fn shape_code(shape: &Shape) -> Option<usize> {
     match shape {
-        Shape::Gaussian { .. } => 0,
-        Shape::Sigmoid { .. } => 1,
-        Shape::Triangle { .. } => 2,
-        Shape::Trapezoid { .. } => 3,
-        Shape::ZShape { .. } => 4,
-        Shape::SShape { .. } => 5,
-        Shape::Singleton { .. } => 6,
+        Shape::Gaussian { .. } => Some(0),
+        Shape::Sigmoid { .. } => Some(1),
+        Shape::Triangle { .. } => Some(2),
+        Shape::Trapezoid { .. } => Some(3),
+        Shape::ZShape { .. } => Some(4),
+        Shape::SShape { .. } => Some(5),
+        Shape::Singleton { .. } => Some(6),
+        _ => None,
+    }
+}
+
+/// Refuses what the C runtime cannot reproduce exactly, naming it.
+fn supported(tables: &Tables) -> Result<(), ExportError> {
+    let unsupported = |what: &str| Err(ExportError::Unsupported(what.to_string()));
+    if tables.aggregate.is_some() {
+        return unsupported("the aggregate fusion of an imported fuzzylite engine");
+    }
+    if tables
+        .behaviours
+        .iter()
+        .any(|b| b.operators != Default::default())
+    {
+        return unsupported("operators other than minimum and maximum");
+    }
+    if let Some(shape) = tables.input_terms.iter().find(|s| shape_code(s).is_none()) {
+        return Err(ExportError::Unsupported(format!(
+            "the input term shape {shape:?}"
+        )));
+    }
+    let hedged = |c: &Condition| matches!(c, Condition::Expression(node) if node_has_hedge(node));
+    let in_rules = tables
+        .behaviours
+        .iter()
+        .any(|b| b.rules.iter().any(|r| hedged(&r.condition)));
+    let in_contexts = tables
+        .blend
+        .as_ref()
+        .is_some_and(|blend| blend.contexts.iter().flatten().any(hedged));
+    if in_rules || in_contexts {
+        return unsupported("hedges (very, somewhat, extremely, seldom)");
+    }
+    Ok(())
+}
+
+fn node_has_hedge(node: &Node) -> bool {
+    match node {
+        Node::Term(_) => false,
+        Node::Hedged(..) => true,
+        Node::Not(inner) => node_has_hedge(inner),
+        Node::And(parts) | Node::Or(parts) => parts.iter().any(node_has_hedge),
     }
 }
 
@@ -326,7 +378,12 @@ fn write_tables(tables: &Tables, out: &mut ArrayWriter) {
         "Input i's terms are m[first[i]] .. m[first[i + 1] - 1].",
         &first_terms,
     );
-    let shapes: Vec<usize> = tables.input_terms.iter().map(shape_code).collect();
+    // `supported` has refused every shape without a code.
+    let shapes: Vec<usize> = tables
+        .input_terms
+        .iter()
+        .map(|s| shape_code(s).unwrap_or(0))
+        .collect();
     out.indices(
         "term_shape",
         "Each input term's shape ($P_SHAPE_*).",

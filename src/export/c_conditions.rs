@@ -80,6 +80,8 @@ fn expression(node: &Node) -> String {
     match node {
         Node::Term(t) => format!("m[{t}]"),
         Node::Not(inner) => format!("(1.0 - {})", expression(inner)),
+        // Refused before any code is written (`c::supported`).
+        Node::Hedged(_, inner) => expression(inner),
         Node::And(parts) => fold("$p_min", "1.0", parts.iter().map(expression).collect()),
         Node::Or(parts) => fold("$p_max", "0.0", parts.iter().map(expression).collect()),
     }

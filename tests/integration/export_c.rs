@@ -311,9 +311,20 @@ fn every_shape_weighted_expressions_and_fusion_in_c_decide_as_the_engine() {
         .chain(&controller.outputs)
         .flat_map(|v| v.terms.iter().map(|t| t.shape.name()))
         .collect();
-    for (name, _) in bbfm::membership::SHAPES {
+    // The shapes the C runtime implements; the others are refused by name
+    // (`constructs_the_c_runtime_lacks_are_refused_by_name`).
+    let in_c = [
+        "gaussian",
+        "sigmoid",
+        "triangle",
+        "trapezoid",
+        "zshape",
+        "sshape",
+        "singleton",
+    ];
+    for name in in_c {
         assert!(
-            shapes.contains(name),
+            shapes.contains(&name),
             "{name} is not in the test controller"
         );
     }
@@ -388,4 +399,25 @@ fn export_command_writes_the_header_and_reports_errors() {
     assert_eq!(errors.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&errors.stderr).contains("error"));
     assert!(errors.stdout.is_empty());
+}
+
+#[test]
+fn constructs_the_c_runtime_lacks_are_refused_by_name() {
+    let text = "input x in [0, 1] { A = bell(0.5, 0.2, 2) }
+output u in [0, 1] step 0.5 { S = singleton(0) }
+behaviour b { table (x) => (u) {\n A => S\n } }
+fusion lexicographic { priority b  tiebreak u largest }";
+    let file = bbfm::source::SourceFile::new("bell.bbfm", text);
+    let (_, tables) = bbfm::frontend::build(&file)
+        .unwrap_or_else(|d| panic!("{}", bbfm::render::render(&file, &d)));
+    let options = bbfm::export::c::Options {
+        prefix: "bell".to_string(),
+        source: "bell.bbfm".to_string(),
+    };
+    let error =
+        bbfm::export::c::header(&tables, &options).expect_err("bell is not in the C runtime");
+    assert!(
+        error.to_string().contains("the input term shape Bell"),
+        "{error}"
+    );
 }
