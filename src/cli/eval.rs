@@ -1,7 +1,7 @@
 //! `bbfm eval FILE --set NAME=VALUE ... [--json] [--trace]` and
 //! `bbfm eval FILE --csv INPUTS.csv`.
 
-use super::files::{format_value, load, read_source, report};
+use super::files::{format_value, load_with_fusion, read_source, report};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::compile::Combine;
 use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
@@ -30,19 +30,9 @@ pub struct EvalArgs {
 }
 
 pub fn run(args: &EvalArgs) -> u8 {
-    let (_, mut controller, tables) = match load(&args.file) {
+    let (_, _, tables) = match load_with_fusion(&args.file, args.fusion.as_deref()) {
         Ok(loaded) => loaded,
         Err(code) => return code,
-    };
-    let tables = match &args.fusion {
-        None => tables,
-        Some(name) => match controller.select_fusion(name) {
-            Ok(()) => crate::compile::compile(&controller),
-            Err(message) => {
-                errln!("error: {}: {message}", args.file.display());
-                return USAGE;
-            }
-        },
     };
     let mut engine = Engine::new(tables);
     match &args.csv {

@@ -1,6 +1,6 @@
 //! `bbfm export FILE --to c [-o OUT] [--prefix NAME] [--fusion NAME]`.
 
-use super::files::load;
+use super::files::load_with_fusion;
 use super::{OK, USAGE};
 use crate::export::c;
 use std::path::{Path, PathBuf};
@@ -30,19 +30,9 @@ enum Format {
 }
 
 pub fn run(args: &ExportArgs) -> u8 {
-    let (_, mut controller, tables) = match load(&args.file) {
+    let (_, _, tables) = match load_with_fusion(&args.file, args.fusion.as_deref()) {
         Ok(loaded) => loaded,
         Err(code) => return code,
-    };
-    let tables = match &args.fusion {
-        None => tables,
-        Some(name) => match controller.select_fusion(name) {
-            Ok(()) => crate::compile::compile(&controller),
-            Err(message) => {
-                errln!("error: {}: {message}", args.file.display());
-                return USAGE;
-            }
-        },
     };
     let Format::C = args.to;
     let stem = args

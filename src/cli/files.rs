@@ -73,6 +73,28 @@ pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
     }
 }
 
+/// `load`, then the file's named fusion `fusion` instead of its default
+/// (an unknown name is a usage error that lists the known ones).
+pub fn load_with_fusion(
+    path: &Path,
+    fusion: Option<&str>,
+) -> Result<(SourceFile, Controller, Tables), u8> {
+    let (source, mut controller, tables) = load(path)?;
+    let Some(name) = fusion else {
+        return Ok((source, controller, tables));
+    };
+    match controller.select_fusion(name) {
+        Ok(()) => {
+            let tables = crate::compile::compile(&controller);
+            Ok((source, controller, tables))
+        }
+        Err(message) => {
+            errln!("error: {}: {message}", path.display());
+            Err(USAGE)
+        }
+    }
+}
+
 /// A value for text output: at most 10 decimals, trailing zeros trimmed.
 pub fn format_value(value: f64) -> String {
     let text = format!("{value:.10}");
