@@ -2,6 +2,7 @@
 //! `bbfm eval FILE --csv INPUTS.csv`.
 
 use super::files::{format_value, load_with_fusion, read_source, report};
+use super::table_input::Layout;
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::compile::Combine;
 use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
@@ -292,19 +293,20 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
         .iter()
         .map(|i| i.name.clone())
         .collect();
-    let table = match super::table_input::parse(&source, &names) {
-        Ok(table) => table,
-        Err(diagnostics) => {
-            report(&source, &diagnostics);
-            return INPUT_ERRORS;
-        }
-    };
+    let layout = Layout::of(path);
     let outputs: Vec<String> = engine
         .tables()
         .outputs
         .iter()
         .map(|o| o.name.clone())
         .collect();
+    let table = match super::table_input::parse(&source, &names, &outputs, layout) {
+        Ok(table) => table,
+        Err(diagnostics) => {
+            report(&source, &diagnostics);
+            return INPUT_ERRORS;
+        }
+    };
     let mut text = String::new();
     let header: Vec<&str> = table
         .columns
@@ -312,7 +314,7 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
         .map(|&c| names[c].as_str())
         .chain(outputs.iter().map(String::as_str))
         .collect();
-    let _ = writeln!(text, "{}", header.join(","));
+    let _ = writeln!(text, "{}", header.join(layout.separator()));
     for row in &table.rows {
         let decision = match engine.decide(row) {
             Ok(decision) => decision,
@@ -325,9 +327,13 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
             .columns
             .iter()
             .map(|&c| format_value(row[c]))
-            .chain(decision.iter().map(|v| format_value(*v)))
+            .chain(decision.iter().map(|v| match layout {
+                // fuzzylite writes an output that nothing fired as `nan`.
+                Layout::Fld if v.is_nan() => "nan".to_string(),
+                _ => format_value(*v),
+            }))
             .collect();
-        let _ = writeln!(text, "{}", cells.join(","));
+        let _ = writeln!(text, "{}", cells.join(layout.separator()));
     }
     out!("{text}");
     OK

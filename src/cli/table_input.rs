@@ -1,6 +1,8 @@
 //! Reading input vectors from a CSV file: a header of input names, then one
-//! row of numbers per decision. Every error of the file is reported with its
-//! line and column, all in one run.
+//! row of numbers per decision; or from fuzzylite's `.fld` layout: fields
+//! separated by spaces, and output columns beside the inputs (their values,
+//! a reference's outputs, are skipped). Every error of the file is reported
+//! with its line and column, all in one run.
 
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::source::{SourceFile, Span};
@@ -13,18 +15,58 @@ pub struct InputTable {
     pub rows: Vec<Vec<f64>>,
 }
 
+/// How the table is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// Comma-separated; every column is an input.
+    Csv,
+    /// fuzzylite's `.fld`: whitespace-separated; output columns are skipped.
+    Fld,
+}
+
+impl Layout {
+    /// `.fld` files are read and written in fuzzylite's layout, anything else as CSV.
+    pub fn of(path: &std::path::Path) -> Layout {
+        match path.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("fld") => Layout::Fld,
+            _ => Layout::Csv,
+        }
+    }
+
+    /// The separator of written rows.
+    pub fn separator(self) -> &'static str {
+        match self {
+            Layout::Csv => ",",
+            Layout::Fld => " ",
+        }
+    }
+}
+
 /// A field of a line and where it is.
-fn fields(file: &SourceFile, line: usize) -> Vec<(&str, Span)> {
+fn fields(file: &SourceFile, line: usize, layout: Layout) -> Vec<(&str, Span)> {
     let range = file.line_range(line);
     let text = &file.text[range.clone()];
     let mut out = Vec::new();
-    let mut start = 0;
-    for piece in text.split(',') {
-        let trimmed = piece.trim();
-        let lead = piece.len() - piece.trim_start().len();
-        let at = range.start + start + lead;
-        out.push((trimmed, Span::new(at, at + trimmed.len())));
-        start += piece.len() + 1;
+    match layout {
+        Layout::Csv => {
+            let mut start = 0;
+            for piece in text.split(',') {
+                let trimmed = piece.trim();
+                let lead = piece.len() - piece.trim_start().len();
+                let at = range.start + start + lead;
+                out.push((trimmed, Span::new(at, at + trimmed.len())));
+                start += piece.len() + 1;
+            }
+        }
+        Layout::Fld => {
+            let mut at = 0;
+            for piece in text.split_whitespace() {
+                let offset = text[at..].find(piece).map_or(at, |o| at + o);
+                let start = range.start + offset;
+                out.push((piece, Span::new(start, start + piece.len())));
+                at = offset + piece.len();
+            }
+        }
     }
     out
 }
@@ -34,18 +76,26 @@ fn is_blank_or_comment(file: &SourceFile, line: usize) -> bool {
     text.is_empty() || text.starts_with('#')
 }
 
-/// Parses the table against the controller's input names.
-pub fn parse(file: &SourceFile, inputs: &[String]) -> Result<InputTable, Vec<Diagnostic>> {
+/// Parses the table against the controller's input names; in the `.fld`
+/// layout, columns named after `outputs` are skipped.
+pub fn parse(
+    file: &SourceFile,
+    inputs: &[String],
+    outputs: &[String],
+    layout: Layout,
+) -> Result<InputTable, Vec<Diagnostic>> {
     let mut diagnostics = Vec::new();
     let mut lines = (0..file.line_count()).filter(|&l| !is_blank_or_comment(file, l));
     let Some(header_line) = lines.next() else {
         let names = inputs.to_vec();
         return Err(vec![Problem::MissingColumns { names }.at(Span::new(0, 0))]);
     };
-    let header = fields(file, header_line);
+    let header = fields(file, header_line, layout);
+    let skipped = |name: &str| layout == Layout::Fld && outputs.iter().any(|o| o == name);
     let mut columns = Vec::new();
     for (name, span) in &header {
         match inputs.iter().position(|i| i == name) {
+            None if skipped(name) => {}
             Some(index) if !columns.contains(&index) => columns.push(index),
             Some(_) => diagnostics.push(
                 Problem::Duplicate {
@@ -76,7 +126,7 @@ pub fn parse(file: &SourceFile, inputs: &[String]) -> Result<InputTable, Vec<Dia
     }
     let mut rows = Vec::new();
     for line in lines {
-        let cells = fields(file, line);
+        let cells = fields(file, line, layout);
         if cells.len() != header.len() {
             let range = file.line_range(line);
             diagnostics.push(
@@ -90,6 +140,9 @@ pub fn parse(file: &SourceFile, inputs: &[String]) -> Result<InputTable, Vec<Dia
         }
         let mut row = vec![f64::NAN; inputs.len()];
         for (k, (text, span)) in cells.iter().enumerate() {
+            if skipped(header[k].0) {
+                continue;
+            }
             let value: Option<f64> = text.parse().ok().filter(|v: &f64| !v.is_nan());
             match (
                 value,

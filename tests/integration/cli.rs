@@ -309,3 +309,58 @@ fn eval_csv_runs_the_bundled_situations() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     assert_eq!(text(&out.stdout).lines().count(), 12);
 }
+
+#[test]
+fn eval_reads_and_writes_fuzzylites_fld_layout() {
+    // Inputs and (reference) output columns, space-separated, as fuzzylite writes them.
+    let fld = scratch(
+        "situations.fld",
+        b"d_l d_f d_r alpha rho e_d u omega\n4 0.4 1.05 -0.8 8 -0.05 nan nan\n4 4 4 0 8 -0.1 0.5 0\n",
+    );
+    let csv = scratch(
+        "situations.csv",
+        b"d_l,d_f,d_r,alpha,rho,e_d\n4,0.4,1.05,-0.8,8,-0.05\n4,4,4,0,8,-0.1\n",
+    );
+    let from_fld = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        fld.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(
+        from_fld.status.code(),
+        Some(0),
+        "{}",
+        text(&from_fld.stderr)
+    );
+    let from_csv = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        csv.to_str().expect("utf-8"),
+    ]);
+    let fld_text = text(&from_fld.stdout);
+    assert!(
+        fld_text.starts_with("d_l d_f d_r alpha rho e_d u omega\n"),
+        "{fld_text}"
+    );
+    // The same decisions as from the CSV, only the separator differs.
+    assert_eq!(fld_text.replace(' ', ","), text(&from_csv.stdout));
+    // An unknown column is still an error at its place.
+    let bad = scratch(
+        "bad.fld",
+        b"d_l d_f d_r alpha rho e_d speed\n4 4 4 0 8 0 1\n",
+    );
+    let out = bbfm(&[
+        "eval",
+        "rules/bbfm.bbfm",
+        "--csv",
+        bad.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("bad.fld:1:"),
+        "{}",
+        text(&out.stderr)
+    );
+}
