@@ -144,7 +144,7 @@ pub fn write_out(
 ) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let mut report = format!(
-        "# Simulation report\n\n{}\nOutcomes: reached (within the target tolerance), collision (the body touched an obstacle), timeout, stuck (no progress for the scenario's stuck time).\n",
+        "# Simulation report\n\n{}\nOutcomes: reached (the robot's encoder estimate is within the target tolerance; the target error is the true distance), collision (the body touched an obstacle), timeout, stuck (no 5 cm of progress for the scenario's stuck time).\n",
         table(summaries)
     );
     for ((scenario, runs), summary) in scenarios.iter().zip(results).zip(summaries) {
