@@ -140,15 +140,23 @@ impl Engine {
         &self.tables
     }
 
+    /// Decides a blend or an aggregate fusion (one path each, fast or not);
+    /// `false` for a lexicographic one, which has a fast and a dense path.
+    fn decide_non_lexicographic(&mut self) -> bool {
+        if self.tables.blend.is_some() {
+            self.decide_blend();
+        } else if self.tables.aggregate.is_some() {
+            self.decide_aggregate();
+        } else {
+            return false;
+        }
+        true
+    }
+
     /// One decision: the value of every output, in output order.
     pub fn decide(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
         self.fire(inputs)?;
-        if self.tables.blend.is_some() {
-            self.decide_blend();
-            return Ok(&self.decision);
-        }
-        if self.tables.aggregate.is_some() {
-            self.decide_aggregate();
+        if self.decide_non_lexicographic() {
             return Ok(&self.decision);
         }
         for output in 0..self.tables.outputs.len() {
@@ -170,12 +178,7 @@ impl Engine {
     /// path (tests and benchmarks).
     pub fn decide_dense(&mut self, inputs: &[f64]) -> Result<&[f64], InputError> {
         self.fire(inputs)?;
-        if self.tables.blend.is_some() {
-            self.decide_blend();
-            return Ok(&self.decision);
-        }
-        if self.tables.aggregate.is_some() {
-            self.decide_aggregate();
+        if self.decide_non_lexicographic() {
             return Ok(&self.decision);
         }
         for output in 0..self.tables.outputs.len() {

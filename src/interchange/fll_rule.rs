@@ -150,26 +150,28 @@ impl<'a> Parser<'a, '_> {
     }
 
     fn disjunction(&mut self) -> Result<Antecedent, Diagnostic> {
-        let mut parts = vec![self.conjunction()?];
-        while self.eat("or") {
-            parts.push(self.conjunction()?);
-        }
-        Ok(if parts.len() == 1 {
-            parts.remove(0)
-        } else {
-            Antecedent::Or(parts)
-        })
+        self.chain("or", Self::conjunction, Antecedent::Or)
     }
 
     fn conjunction(&mut self) -> Result<Antecedent, Diagnostic> {
-        let mut parts = vec![self.primary()?];
-        while self.eat("and") {
-            parts.push(self.primary()?);
+        self.chain("and", Self::primary, Antecedent::And)
+    }
+
+    /// `part (word part)*`: one part as it is, several joined by `join`.
+    fn chain(
+        &mut self,
+        word: &str,
+        part: fn(&mut Self) -> Result<Antecedent, Diagnostic>,
+        join: fn(Vec<Antecedent>) -> Antecedent,
+    ) -> Result<Antecedent, Diagnostic> {
+        let mut parts = vec![part(self)?];
+        while self.eat(word) {
+            parts.push(part(self)?);
         }
         Ok(if parts.len() == 1 {
             parts.remove(0)
         } else {
-            Antecedent::And(parts)
+            join(parts)
         })
     }
 

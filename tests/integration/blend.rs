@@ -3,6 +3,8 @@
 //! combine mode and defuzzifier, and the paper's argument against
 //! defuzzification holds on the bundled behaviours.
 
+use super::common::bbfm;
+
 use super::common::{SplitMix, build};
 use bbfm::engine::Engine;
 use bbfm::ir::{Combine, Controller, Defuzzifier, Fusion};
@@ -123,14 +125,6 @@ fn selecting_an_unknown_fusion_names_the_known_ones() {
             && error.contains("cdb, defuzzify_then_combine, combine_then_defuzzify"),
         "{error}"
     );
-}
-
-fn bbfm(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(super::common::root())
-        .output()
-        .expect("the binary runs")
 }
 
 const SITUATION: [&str; 12] = [

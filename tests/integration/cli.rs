@@ -1,15 +1,9 @@
 //! The real binary: exit codes, stdout and stderr.
 
-use super::common::root;
-use std::process::{Command, Output};
+use super::common::bbfm;
 
-fn bbfm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
+use super::common::root;
+use std::process::Command;
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()

@@ -66,3 +66,12 @@ impl SplitMix {
         lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// Runs the `bbfm` binary from the repository root and waits for it.
+pub fn bbfm(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_bbfm"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the bbfm binary runs")
+}

@@ -2,16 +2,9 @@
 //! each claim is asserted as what actually happens, and the report says
 //! where that differs from the paper.
 
-use super::common::{build, root};
-use std::process::Command;
+use super::common::bbfm;
 
-fn bbfm(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("bbfm runs")
-}
+use super::common::build;
 
 /// Rounds every number to 6 decimals: the snapshot pins the results, not the
 /// last bits of floating-point sums, which move when an equivalent formula

@@ -1,7 +1,9 @@
 //! `bbfm export --to c`: the generated header, compiled by the system C
 //! compiler, decides exactly (bit for bit) as `Engine::decide` does.
 
-use super::common::{SplitMix, build, root};
+use super::common::bbfm;
+
+use super::common::{SplitMix, build};
 use bbfm::compile::{Tables, compile};
 use bbfm::engine::Engine;
 use bbfm::export::c;
@@ -347,20 +349,12 @@ fn every_shape_weighted_expressions_and_fusion_in_c_decide_as_the_engine() {
     }
 }
 
-fn bbfm_cli(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
 #[test]
 fn export_command_writes_the_header_and_reports_errors() {
     let dir = scratch_dir("cli");
     let out = dir.join("controller.h");
     let out_text = out.to_string_lossy().into_owned();
-    let ok = bbfm_cli(&["export", "rules/bbfm.bbfm", "--to", "c", "-o", &out_text]);
+    let ok = bbfm(&["export", "rules/bbfm.bbfm", "--to", "c", "-o", &out_text]);
     assert_eq!(
         ok.status.code(),
         Some(0),
@@ -371,11 +365,11 @@ fn export_command_writes_the_header_and_reports_errors() {
     assert!(header.contains("static inline int bbfm_decide(const double in[BBFM_N_INPUTS]"));
     assert!(String::from_utf8_lossy(&ok.stdout).contains("tables 46882 bytes"));
 
-    let unknown = bbfm_cli(&["export", "rules/bbfm.bbfm", "--to", "rust"]);
+    let unknown = bbfm(&["export", "rules/bbfm.bbfm", "--to", "rust"]);
     assert_eq!(unknown.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("invalid value 'rust'"));
 
-    let unwritable = bbfm_cli(&[
+    let unwritable = bbfm(&[
         "export",
         "rules/bbfm.bbfm",
         "--to",
@@ -389,13 +383,13 @@ fn export_command_writes_the_header_and_reports_errors() {
             .contains("error: cannot write `/nonexistent-dir/controller.h`")
     );
 
-    let prefix = bbfm_cli(&["export", "rules/bbfm.bbfm", "--to", "c", "--prefix", "9x"]);
+    let prefix = bbfm(&["export", "rules/bbfm.bbfm", "--to", "c", "--prefix", "9x"]);
     assert_eq!(prefix.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&prefix.stderr).contains("prefix `9x` is not a C identifier"));
 
     let broken = dir.join("broken.bbfm");
     std::fs::write(&broken, "input x in [0, 1] { A = gaussian(0, -1) }\n").expect("write");
-    let errors = bbfm_cli(&["export", &broken.to_string_lossy(), "--to", "c"]);
+    let errors = bbfm(&["export", &broken.to_string_lossy(), "--to", "c"]);
     assert_eq!(errors.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&errors.stderr).contains("error"));
     assert!(errors.stdout.is_empty());

@@ -1,10 +1,11 @@
 //! The linter: the paper's tables as printed, the bundled controller, one
 //! fixture per lint, and the `bbfm lint` / `bbfm explain` command line.
 
-use super::common::{relative, root, source};
+use super::common::bbfm;
+
+use super::common::{relative, source};
 use bbfm::diagnostic::Diagnostic;
 use bbfm::lint::{LINTS, Level, Options, UNKNOWN_LINT};
-use std::process::Command;
 
 /// Front-end diagnostics and lint findings of a repository file, rendered.
 fn lint_file(relative_path: &str, options: &Options) -> (Vec<Diagnostic>, String) {
@@ -111,14 +112,6 @@ fn every_lint_has_a_fixture_whose_findings_are_counted_and_snapshotted() {
             insta::assert_snapshot!(text);
         }
     );
-}
-
-fn bbfm(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
 }
 
 #[test]

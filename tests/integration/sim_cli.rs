@@ -1,5 +1,7 @@
 //! `bbfm sim` as a user runs it: the files `--out` writes, `--trace`, `--watch`.
 
+use super::common::bbfm;
+
 use crate::common::root;
 use std::io::{BufRead, BufReader};
 use std::path::PathBuf;
@@ -12,14 +14,6 @@ fn scratch_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("scratch dir");
     dir
-}
-
-fn bbfm(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bbfm"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("bbfm runs")
 }
 
 /// Width and height from a PNG's IHDR chunk, after checking the signature.
