@@ -96,6 +96,17 @@ impl Lowering {
             .contains(&(keyword.to_string(), name.to_string()))
     }
 
+    /// Marks a per-output setting as given; a second one is reported and
+    /// `false` (the first one stands, for every per-output setting alike).
+    fn first_setting(&mut self, seen: &mut bool, setting: &'static str, span: Span) -> bool {
+        if *seen {
+            self.error(Problem::RepeatedSetting { setting }.at(span));
+            return false;
+        }
+        *seen = true;
+        true
+    }
+
     /// The index of the output a fusion statement names, or `None` after
     /// reporting it as unknown (unless its declaration already failed).
     fn named_output(&mut self, outputs: &[Variable], output: &ast::Name) -> Option<usize> {
@@ -836,15 +847,9 @@ impl Lowering {
                     let Some(index) = self.named_output(outputs, output) else {
                         continue;
                     };
-                    if tiebreak_seen[index] {
-                        self.error(
-                            Problem::RepeatedSetting {
-                                setting: "tiebreak",
-                            }
-                            .at(*span),
-                        );
+                    if !self.first_setting(&mut tiebreak_seen[index], "tiebreak", *span) {
+                        continue;
                     }
-                    tiebreak_seen[index] = true;
                     match TieBreak::from_name(&rule.text) {
                         Some(t) => tiebreaks[index] = Some(t),
                         None => self.error(
@@ -954,16 +959,9 @@ impl Lowering {
                     let Some(index) = self.named_output(outputs, output) else {
                         continue;
                     };
-                    if defuzzify_seen[index] {
-                        self.error(
-                            Problem::RepeatedSetting {
-                                setting: "defuzzify",
-                            }
-                            .at(*span),
-                        );
+                    if !self.first_setting(&mut defuzzify_seen[index], "defuzzify", *span) {
                         continue;
                     }
-                    defuzzify_seen[index] = true;
                     match Defuzzifier::from_name(&method.text) {
                         Some(d) => defuzzifiers[index] = Some(d),
                         None => self.error(
