@@ -99,6 +99,7 @@ pub(crate) mod situation {
                 alpha: self.alpha,
                 rho: self.rho,
                 e_d: 0.0,
+                memory: Default::default(),
                 sonar: &self.sonar,
                 robot: &self.robot,
                 control_period_s: 0.1,

@@ -9,7 +9,7 @@
 //! every metric are judged on the true pose. Each control period is driven in sub-steps no longer than a
 //! quarter of the body radius, so no wall is tunnelled through at full speed.
 
-use super::controller::{Controller, Sensed};
+use super::controller::{Controller, Memory, Sensed};
 use super::geometry::wrap;
 use super::robot::Pose;
 use super::scenario::Scenario;
@@ -75,6 +75,7 @@ pub fn run_recording(
     record: bool,
 ) -> Run {
     let mut rng = Noise::new(seed);
+    controller.reset();
     let robot = scenario.robot;
     let dt = scenario.control_period_s;
     let max_steps = (scenario.time_limit_s / dt).ceil() as usize;
@@ -83,6 +84,8 @@ pub fn run_recording(
     let mut believed = scenario.start;
     let rho_of = |pose: &Pose| (scenario.goal - pose.position).norm();
     let mut previous_rho = rho_of(&believed);
+    let mut memory = Memory::default();
+    let mut remembered_best_rho = previous_rho;
     let mut command = (0.0, 0.0);
     let behaviours = controller.behaviours();
     let mut narrowed = vec![0usize; behaviours.len()];
@@ -115,11 +118,15 @@ pub fn run_recording(
         let alpha = wrap(to_goal.y.atan2(to_goal.x) - believed.theta);
         let progress = if step == 0 { 0.0 } else { rho - previous_rho };
         previous_rho = rho;
+        if step > 0 {
+            memory = memory.next(rho, &mut remembered_best_rho, dt);
+        }
         let decision = controller.decide(&Sensed {
             readings: &readings,
             alpha,
             rho,
             e_d: progress,
+            memory,
             sonar: &scenario.sonar,
             robot: &robot,
             control_period_s: dt,

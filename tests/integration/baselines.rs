@@ -107,6 +107,7 @@ fn moasm_never_drives_into_a_seen_obstacle_within_one_period() {
             alpha: (rng.uniform() * 2.0 - 1.0) * std::f64::consts::PI,
             rho: 10.0 * rng.uniform(),
             e_d: 0.0,
+            memory: Default::default(),
             sonar: &sonar,
             robot: &robot,
             control_period_s: period,
