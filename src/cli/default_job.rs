@@ -1,17 +1,25 @@
-//! `bbfm` with no command: the bundled controller on every bundled scenario.
+//! `bbfm` with no command: the bundled controllers on every bundled scenario.
 //!
-//! Checks and compiles `rules/bbfm.bbfm`, runs every `scenarios/*.toml` with
-//! its runs (the paper's 15), writes `report/` and prints the summary table.
-//! The controller and the worlds are files: nothing of them is in this code.
+//! Checks and compiles the paper's controller (`rules/bbfm.bbfm`) and the
+//! extended one (`rules/bbfm-plus.bbfm`), runs each on every
+//! `scenarios/*.toml` with its runs (the paper's 15), writes one report per
+//! controller under `report/` and prints their summaries side by side. The
+//! controllers and the worlds are files: nothing of them is in this code.
 
 use super::files::load;
-use super::sim::{load_scenario, run_all, summaries, table, write_out};
+use super::sim::{load_scenario, run_all, side_by_side, summaries, write_out};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
 use crate::sim::controller::FuzzyController;
 use std::path::{Path, PathBuf};
 
+/// The paper's controller: the default of `bbfm sim`.
 pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
+/// What the default job runs, by name (the report's folder) and rule file.
+pub const DEFAULT_CONTROLLERS: [(&str, &str); 2] = [
+    ("bbfm", DEFAULT_RULES),
+    ("bbfm-plus", "rules/bbfm-plus.bbfm"),
+];
 pub const DEFAULT_SCENARIOS: &str = "scenarios";
 pub const DEFAULT_REPORT: &str = "report";
 
@@ -31,25 +39,30 @@ pub fn bundled_scenarios() -> Result<Vec<PathBuf>, u8> {
     Ok(paths)
 }
 
-pub fn run() -> u8 {
-    let (source, controller, tables) = match load(Path::new(DEFAULT_RULES)) {
-        Ok(loaded) => loaded,
-        Err(code) => return code,
-    };
-    let rules: usize = controller.behaviours.iter().map(|b| b.rules.len()).sum();
+/// A bundled rule file, checked and compiled, as the simulator's controller.
+fn controller(rules: &str) -> Result<FuzzyController, u8> {
+    let (source, controller, tables) = load(Path::new(rules))?;
+    let count: usize = controller.behaviours.iter().map(|b| b.rules.len()).sum();
     outln!(
         "{}: ok: {} behaviours, {} rules",
         source.name,
         controller.behaviours.len(),
-        rules
+        count
     );
-    let controller = match FuzzyController::new(Engine::new(tables)) {
-        Ok(c) => c,
-        Err(message) => {
-            errln!("error: {}: {message}", source.name);
-            return INPUT_ERRORS;
+    FuzzyController::new(Engine::new(tables)).map_err(|message| {
+        errln!("error: {}: {message}", source.name);
+        INPUT_ERRORS
+    })
+}
+
+pub fn run() -> u8 {
+    let mut controllers = Vec::new();
+    for (name, rules) in DEFAULT_CONTROLLERS {
+        match controller(rules) {
+            Ok(c) => controllers.push((name, c)),
+            Err(code) => return code,
         }
-    };
+    }
     let paths = match bundled_scenarios() {
         Ok(paths) => paths,
         Err(code) => return code,
@@ -61,23 +74,39 @@ pub fn run() -> u8 {
             Err(code) => return code,
         }
     }
-    let results = run_all(&scenarios, &controller, None, None, false);
-    let summaries = summaries(&scenarios, &results);
-    if let Err(error) = write_out(
-        Path::new(DEFAULT_REPORT),
-        &scenarios,
-        &results,
-        &summaries,
-        false,
+    let mut all_summaries = Vec::new();
+    let mut total = 0;
+    for (name, controller) in &controllers {
+        let results = run_all(&scenarios, controller, None, None, false);
+        let summaries = summaries(&scenarios, &results);
+        let dir = Path::new(DEFAULT_REPORT).join(name);
+        if let Err(error) = write_out(&dir, &scenarios, &results, &summaries, false) {
+            errln!("error: cannot write `{}/`: {error}", dir.display());
+            return USAGE;
+        }
+        total += results.iter().map(Vec::len).sum::<usize>();
+        all_summaries.push((*name, summaries));
+    }
+    let table = side_by_side(&all_summaries);
+    let summary = Path::new(DEFAULT_REPORT).join("summary.md");
+    if let Err(error) = std::fs::write(
+        &summary,
+        format!("# The bundled controllers on the bundled worlds\n\n{table}"),
     ) {
-        errln!("error: cannot write `{DEFAULT_REPORT}/`: {error}");
+        errln!("error: cannot write `{}`: {error}", summary.display());
         return USAGE;
     }
-    let total: usize = results.iter().map(Vec::len).sum();
+    let folders: Vec<String> = controllers
+        .iter()
+        .map(|(name, _)| format!("{DEFAULT_REPORT}/{name}/"))
+        .collect();
     outln!(
-        "{total} runs of {} scenarios; report written to {DEFAULT_REPORT}/ (report.md, summary.md, plots, per-step traces)\n",
-        scenarios.len()
+        "{total} runs of {} scenarios by {} controllers; reports written to {} (report.md, summary.md, plots, per-step traces), the table below to {}\n",
+        scenarios.len(),
+        controllers.len(),
+        folders.join(" and "),
+        summary.display()
     );
-    out!("{}", table(&summaries));
+    out!("{table}");
     OK
 }

@@ -64,7 +64,7 @@ pub const USAGE: u8 = 2;
     about = "Behaviour-based fuzzy navigation: rule language, compiler and engine"
 )]
 #[command(
-    after_help = "With no command, bbfm checks rules/bbfm.bbfm, runs it on every scenarios/*.toml (each with its runs, the paper's 15) and writes report/."
+    after_help = "With no command, bbfm checks the paper's controller rules/bbfm.bbfm and the extended rules/bbfm-plus.bbfm, runs each on every scenarios/*.toml (each with its runs, the paper's 15), writes report/bbfm/ and report/bbfm-plus/ and prints their summaries side by side."
 )]
 pub struct Cli {
     #[command(subcommand)]

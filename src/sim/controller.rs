@@ -271,3 +271,26 @@ impl Controller for FuzzyController {
         self.held.fill(f64::INFINITY);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stall_counts_the_time_since_the_target_last_came_5_cm_nearer() {
+        let mut best = 3.0;
+        let mut memory = Memory::default();
+        let mut stalls = Vec::new();
+        for rho in [2.99, 2.96, 2.94, 3.2, 3.5, 2.9, 2.8] {
+            memory = memory.next(rho, &mut best, 0.5);
+            stalls.push(memory.stall_s);
+        }
+        // 2.94 is the first rho below 3.0 - 0.05; then 2.9 is not below
+        // 2.94 - 0.05, 2.8 is.
+        assert_eq!(stalls, [0.5, 1.0, 0.0, 0.5, 1.0, 1.5, 0.0]);
+        assert_eq!(best, 2.8);
+        assert_eq!(memory.rho_gap, 0.0);
+        let memory = memory.next(3.3, &mut best, 0.5);
+        assert!((memory.rho_gap - 0.5).abs() < 1e-12);
+    }
+}

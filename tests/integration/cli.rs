@@ -254,7 +254,7 @@ fn malformed_files_never_crash() {
 }
 
 #[test]
-fn the_default_job_runs_the_bundled_controller_on_every_bundled_scenario() {
+fn the_default_job_runs_both_bundled_controllers_on_every_bundled_scenario() {
     let out = bbfm(&[]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
@@ -262,13 +262,30 @@ fn the_default_job_runs_the_bundled_controller_on_every_bundled_scenario() {
         stdout.contains("rules/bbfm.bbfm: ok: 3 behaviours"),
         "{stdout}"
     );
+    assert!(stdout.contains("rules/bbfm-plus.bbfm: ok:"), "{stdout}");
     let scenarios = super::common::files_with_extension("scenarios", "toml").len();
     let runs = format!(
-        "{} runs of {scenarios} scenarios; report written to report/",
-        15 * scenarios
+        "{} runs of {scenarios} scenarios by 2 controllers; reports written to report/bbfm/ and report/bbfm-plus/",
+        2 * 15 * scenarios
     );
     assert!(stdout.contains(&runs), "{stdout}");
-    assert!(stdout.contains("| scenario1 | 15 |"), "{stdout}");
+    // One row per scenario, the two controllers' columns side by side.
+    assert!(
+        stdout.contains("| scenario | runs | bbfm: success | outcomes | time (s) | min clearance (m) | bbfm-plus: success |"),
+        "{stdout}"
+    );
+    let row = stdout
+        .lines()
+        .find(|l| l.starts_with("| scenario1 | 15 |"))
+        .unwrap_or_else(|| panic!("{stdout}"));
+    assert_eq!(row.matches('%').count(), 2, "{row}");
+    for folder in ["report/bbfm", "report/bbfm-plus"] {
+        assert!(root().join(folder).join("summary.md").is_file(), "{folder}");
+        assert!(
+            root().join(folder).join("scenario1-paths.svg").is_file(),
+            "{folder}"
+        );
+    }
     assert!(root().join("report/summary.md").is_file());
 }
 

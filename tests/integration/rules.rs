@@ -1,5 +1,5 @@
 //! The bundled rule files: they check clean, and the paper's controller's IR
-//! and decisions on a fixed grid are snapshots.
+//! and both bundled controllers' decisions on fixed grids are snapshots.
 
 use super::common::{build, files_with_extension, relative, source};
 use bbfm::engine::Engine;
@@ -82,5 +82,68 @@ fn decisions_of_the_paper_controller_on_a_fixed_grid() {
             decision[0], decision[1]
         );
     }
+    insta::assert_snapshot!(text);
+}
+
+/// The extended controller's grid: the front (held), both sides (the
+/// diagonals read like their side), the target in five directions, near or
+/// far, the previous turn, and escape's memory (none, or following a wall on
+/// either side after 10 s without progress): 4 * 3 * 3 * 5 * 2 * 3 * 3 = 3240.
+#[test]
+fn decisions_of_the_extended_controller_on_a_fixed_grid() {
+    let (controller, tables) = build("rules/bbfm-plus.bbfm");
+    let names: Vec<&str> = controller.inputs.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "d_f_hold",
+            "d_3_hold",
+            "d_6_hold",
+            "d_l",
+            "d_r",
+            "alpha",
+            "rho",
+            "omega_prev",
+            "follow_prev",
+            "stall_s"
+        ],
+        "the grid assumes this input order"
+    );
+    let mut engine = Engine::new(tables);
+    let mut text =
+        String::from("d_f   d_l   d_r   alpha rho  w_prev follow stall ->  u      omega  follow\n");
+    let mut count = 0;
+    for d_f in [0.08, 0.3, 0.7, 2.0] {
+        for d_l in [0.08, 0.3, 2.0] {
+            for d_r in [0.08, 0.3, 2.0] {
+                for alpha in [-2.5, -0.5, 0.0, 0.5, 2.5] {
+                    for rho in [0.2, 5.0] {
+                        for omega_prev in [-1.5, 0.0, 1.5] {
+                            for (follow, stall) in [(0.0, 0.0), (1.0, 10.0), (-1.0, 10.0)] {
+                                let point = [
+                                    d_f, d_r, d_l, d_l, d_r, alpha, rho, omega_prev, follow, stall,
+                                ];
+                                let decision = engine.decide(&point).expect("valid inputs");
+                                let plain = bbfm::reference::decide(&controller, &point)
+                                    .expect("valid inputs");
+                                assert_eq!(
+                                    decision,
+                                    plain.as_slice(),
+                                    "engine and plain evaluator differ at {point:?}"
+                                );
+                                count += 1;
+                                let _ = writeln!(
+                                    text,
+                                    "{d_f:<5} {d_l:<5} {d_r:<5} {alpha:<5} {rho:<4} {omega_prev:<6} {follow:<6} {stall:<5} ->  {:<6.2} {:<6.2} {:.2}",
+                                    decision[0], decision[1], decision[2]
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(count, 3240);
     insta::assert_snapshot!(text);
 }

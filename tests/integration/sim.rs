@@ -90,9 +90,9 @@ fn a_controller_with_unknown_signals_is_refused() {
     );
 }
 
-#[test]
-fn bundled_scenarios_metrics_for_fixed_seeds() {
-    let (_, tables) = build("rules/bbfm.bbfm");
+/// Every bundled scenario run by a bundled controller with seeds 1 and 2.
+fn bundled_scenario_metrics(rules: &str) -> String {
+    let (_, tables) = build(rules);
     let engine = Engine::new(tables);
     let engine = FuzzyController::new(engine).expect("binds");
     let mut text = String::new();
@@ -116,7 +116,32 @@ fn bundled_scenarios_metrics_for_fixed_seeds() {
             ));
         }
     }
-    insta::assert_snapshot!(text);
+    text
+}
+
+#[test]
+fn bundled_scenarios_metrics_for_fixed_seeds() {
+    insta::assert_snapshot!(bundled_scenario_metrics("rules/bbfm.bbfm"));
+}
+
+#[test]
+fn bundled_scenarios_metrics_of_the_extended_controller_for_fixed_seeds() {
+    insta::assert_snapshot!(bundled_scenario_metrics("rules/bbfm-plus.bbfm"));
+}
+
+/// A controller reused for a second run (as rayon's workers reuse theirs)
+/// starts with no memory of the first: the same seed gives the same run.
+#[test]
+fn a_controller_remembers_nothing_from_its_last_run() {
+    let (_, tables) = build("rules/bbfm-plus.bbfm");
+    let mut controller = FuzzyController::new(Engine::new(tables)).expect("binds");
+    let path = root().join("scenarios/scenario3.toml");
+    let file = source("scenarios/scenario3.toml");
+    let read = |p: &Path| std::fs::read(p).map_err(|e| e.to_string());
+    let s = load(&file, path.parent().expect("a folder"), &read).expect("loads");
+    let first = run(&s, &mut controller, 1);
+    let again = run(&s, &mut controller, 1);
+    assert_eq!(first, again);
 }
 
 #[test]
@@ -218,4 +243,71 @@ fn bad_scenarios_give_file_line_column_errors() {
             "{name}: expected `{expected}` in\n{stderr}"
         );
     }
+}
+
+/// Drives a compiled rule file by hand: each reading of the front sonar
+/// group in turn (0.1 s apart, everything else far), returning each step's u.
+fn decide_in_turn(rules: &str, fronts: &[f64]) -> Vec<f64> {
+    use bbfm::sim::controller::{Controller, Memory, Sensed};
+    use bbfm::sim::robot::RobotParams;
+    use bbfm::sim::sonar::{Readings, SonarParams};
+    let file = bbfm::source::SourceFile::new("memory.bbfm", rules);
+    let (_, tables) = bbfm::frontend::build(&file)
+        .unwrap_or_else(|d| panic!("{}", bbfm::render::render(&file, &d)));
+    let mut controller = FuzzyController::new(Engine::new(tables)).expect("binds");
+    let (sonar, robot) = (SonarParams::default(), RobotParams::default());
+    fronts
+        .iter()
+        .map(|&front| {
+            let readings = Readings {
+                sensors: vec![4.0; 8],
+                right: 4.0,
+                front,
+                left: 4.0,
+            };
+            let sensed = Sensed {
+                readings: &readings,
+                alpha: 0.0,
+                rho: 5.0,
+                e_d: 0.0,
+                memory: Memory::default(),
+                sonar: &sonar,
+                robot: &robot,
+                control_period_s: 0.1,
+            };
+            controller.decide(&sensed).u
+        })
+        .collect()
+}
+
+#[test]
+fn an_output_fed_back_as_x_prev_gives_a_rule_file_memory() {
+    // u alternates: high after a low decision, low after a high one, and
+    // the first previous decision is 0.
+    let rules = "input u_prev in [0, 1] { LOW = zshape(0.4, 0.6) HIGH = sshape(0.4, 0.6) }\n\
+                 output u in [0, 1] step 0.01 { LOW = triangle(-0.5, 0, 0.5) HIGH = triangle(0.5, 1, 1.5) }\n\
+                 output omega in [-1, 1] step 0.1 { Z = triangle(-1, 0, 1) }\n\
+                 behaviour flip { rule 1: if u_prev is LOW then u is HIGH, omega is Z\n rule 2: if u_prev is HIGH then u is LOW }\n\
+                 fusion lexicographic { priority flip  tiebreak u largest  tiebreak omega smallest_magnitude }\n";
+    assert_eq!(decide_in_turn(rules, &[4.0; 4]), [1.0, 0.0, 1.0, 0.0]);
+}
+
+#[test]
+fn a_held_reading_falls_at_once_and_rises_at_half_a_metre_per_second() {
+    // u = 1 while the held front reading is below 0.5 m. One reading of
+    // 0.2 m then open space: held 0.2, 0.25, ..., so 0.5 is passed after 6
+    // periods of 0.1 s (0.5 m/s); the plain reading would drop at once.
+    let rules = "input d_f_hold in [0, 4] { NEAR = trapezoid(0, 0, 0.5, 0.5001) FAR = trapezoid(0.5, 0.5001, 4, 4) }\n\
+                 output u in [0, 1] step 0.5 { STOP = triangle(-0.5, 0, 0.5) GO = triangle(0.5, 1, 1.5) }\n\
+                 output omega in [-1, 1] step 0.1 { Z = triangle(-1, 0, 1) }\n\
+                 behaviour hold { rule 1: if d_f_hold is NEAR then u is GO, omega is Z\n rule 2: if d_f_hold is FAR then u is STOP }\n\
+                 fusion lexicographic { priority hold  tiebreak u largest  tiebreak omega smallest_magnitude }\n";
+    let mut fronts = vec![0.2];
+    fronts.extend([4.0; 9]);
+    let u = decide_in_turn(rules, &fronts);
+    assert_eq!(
+        u,
+        [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+        "{u:?}"
+    );
 }

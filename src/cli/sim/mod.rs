@@ -4,7 +4,7 @@
 mod report;
 mod watch;
 
-pub use report::{json, summaries, table, write_out};
+pub use report::{json, side_by_side, summaries, table, write_out};
 
 use super::controllers::{SimController, resolve};
 use super::files::{read_source, report as report_diagnostics};

@@ -75,6 +75,42 @@ pub fn table(summaries: &[Summary]) -> String {
     out
 }
 
+/// Several controllers' summaries of the same scenarios, one row per
+/// scenario and the controllers' columns side by side: success, outcomes,
+/// time and the closest the body came to an obstacle.
+pub fn side_by_side(controllers: &[(&str, Vec<Summary>)]) -> String {
+    let mut out = String::from("| scenario | runs |");
+    let mut rule = String::from("|---|---|");
+    for (name, _) in controllers {
+        let _ = write!(
+            out,
+            " {name}: success | outcomes | time (s) | min clearance (m) |"
+        );
+        rule.push_str("---|---|---|---|");
+    }
+    let _ = writeln!(out, "\n{rule}");
+    let Some((_, first)) = controllers.first() else {
+        return out;
+    };
+    for (row, scenario) in first.iter().enumerate() {
+        let _ = write!(out, "| {} | {} |", scenario.scenario, scenario.runs);
+        for (_, summaries) in controllers {
+            if let Some(s) = summaries.get(row) {
+                let _ = write!(
+                    out,
+                    " {:.0}% | {} | {} | {} |",
+                    100.0 * s.success_rate,
+                    s.outcomes,
+                    plus_minus(&s.time_s),
+                    plus_minus(&s.min_clearance_m)
+                );
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
 const TRACE_HEADER: &str = "t,x,y,theta,u,omega,d_l,d_f,d_r,rho,alpha,clearance,narrowed";
 
 /// One run's steps as CSV rows; `narrowed` names the behaviours that narrowed a set.
