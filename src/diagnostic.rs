@@ -174,6 +174,15 @@ pub enum Problem {
     RepeatedSetting {
         setting: &'static str,
     },
+    /// A number names a parameter that no `param` declares.
+    UnknownParameter {
+        name: String,
+        known: Vec<String>,
+    },
+    /// A parameter's value or range names a parameter.
+    ParameterInDeclaration {
+        name: String,
+    },
     // Numbers.
     NotFinite,
     SigmaNotPositive {
@@ -197,6 +206,18 @@ pub enum Problem {
     OutOfUnitRange {
         setting: &'static str,
         value: f64,
+    },
+    ParameterOutOfRange {
+        name: String,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    /// `param x = v in [min, max]` with min >= max.
+    EmptyParameterRange {
+        name: String,
+        min: f64,
+        max: f64,
     },
     // Input data (CSV files of input values).
     BadValue {
@@ -408,6 +429,10 @@ impl Problem {
             StepOnInput { .. } => ("E0118", "step-on-input"),
             MissingStep { .. } => ("E0119", "missing-step"),
             RepeatedSetting { .. } => ("E0120", "repeated-setting"),
+            UnknownParameter { .. } => ("E0140", "unknown-parameter"),
+            ParameterInDeclaration { .. } => ("E0141", "parameter-in-parameter"),
+            ParameterOutOfRange { .. } => ("E0216", "parameter-out-of-range"),
+            EmptyParameterRange { .. } => ("E0217", "empty-parameter-range"),
             NotFinite => ("E0201", "number-not-finite"),
             SigmaNotPositive { .. } => ("E0202", "sigma-not-positive"),
             ZeroSlope => ("E0203", "zero-slope"),
@@ -746,6 +771,51 @@ impl Problem {
                 "set again here".into(),
                 Some("keep one".into()),
             ),
+            UnknownParameter { name, known } => (
+                format!("unknown parameter `{name}`"),
+                "no `param` declares this name".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "declare it with `param {name} = VALUE in [MIN, MAX]`, or write a number"
+                        ),
+                    },
+                ),
+            ),
+            ParameterInDeclaration { name } => (
+                format!("a parameter's value and range are plain numbers, but this names `{name}`"),
+                "a parameter".into(),
+                Some("write the number itself here; parameters are used in terms, universes and settings".into()),
+            ),
+            ParameterOutOfRange {
+                name,
+                value,
+                min,
+                max,
+            } => (
+                format!(
+                    "parameter `{name}` is {}, outside its range [{}, {}]",
+                    short(*value),
+                    short(*min),
+                    short(*max)
+                ),
+                "outside the range".into(),
+                Some(format!(
+                    "give `{name}` a value from {} to {}, or widen the range",
+                    short(*min),
+                    short(*max)
+                )),
+            ),
+            EmptyParameterRange { name, min, max } => (
+                format!(
+                    "the range [{}, {}] of parameter `{name}` is empty",
+                    short(*min),
+                    short(*max)
+                ),
+                "min must be below max".into(),
+                Some("write `[MIN, MAX]` with MIN < MAX".into()),
+            ),
             NotFinite => (
                 "this number is not finite".into(),
                 "NaN or infinite".into(),
@@ -993,6 +1063,18 @@ impl Problem {
             notes: Vec::new(),
             help,
         }
+    }
+}
+
+/// A value for a message: at most six decimals, trailing zeros dropped
+/// (a range in degrees arrives in radians).
+fn short(value: f64) -> String {
+    let text = format!("{value:.6}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.into()
     }
 }
 

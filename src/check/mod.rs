@@ -72,6 +72,7 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
             }
         }
     }
+    check_tuning(controller, &mut diagnostics);
     weighted::check(controller, &mut diagnostics);
     let fusions = std::iter::once(&controller.fusion)
         .chain(controller.alternatives.iter().map(|a| &a.fusion));
@@ -94,6 +95,45 @@ pub fn check(controller: &Controller) -> Vec<Diagnostic> {
         }
     }
     diagnostics
+}
+
+/// Every parameter's range is a range and holds its value; a declared
+/// coverage to keep is a degree.
+fn check_tuning(controller: &Controller, diagnostics: &mut Vec<Diagnostic>) {
+    for parameter in &controller.tuning.parameters {
+        let (name, value, min, max) = (
+            parameter.name.clone(),
+            parameter.value,
+            parameter.min,
+            parameter.max,
+        );
+        if min >= max {
+            diagnostics
+                .push(Problem::EmptyParameterRange { name, min, max }.at(parameter.range_span));
+        } else if !(min..=max).contains(&value) {
+            diagnostics.push(
+                Problem::ParameterOutOfRange {
+                    name,
+                    value,
+                    min,
+                    max,
+                }
+                .at(parameter.value_span)
+                .with_note(parameter.range_span, "the range"),
+            );
+        }
+    }
+    if let Some(degree) = controller.tuning.keep_coverage
+        && !(0.0..=1.0).contains(&degree)
+    {
+        diagnostics.push(
+            Problem::OutOfUnitRange {
+                setting: "keep coverage",
+                value: degree,
+            }
+            .at(controller.tuning.keep_coverage_span),
+        );
+    }
 }
 
 /// A `weighted` output (Takagi-Sugeno, Tsukamoto) has no grid: its range

@@ -246,6 +246,7 @@ impl<'a> Importer<'a> {
             behaviours: vec![behaviour],
             alternatives: Vec::new(),
             selected: None,
+            tuning: Default::default(),
         };
         (controller, self.diagnostics)
     }

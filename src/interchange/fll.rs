@@ -541,6 +541,7 @@ impl<'a> Importer<'a> {
             behaviours,
             alternatives: Vec::new(),
             selected: None,
+            tuning: Default::default(),
         };
         (controller, self.diagnostics)
     }

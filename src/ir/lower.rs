@@ -54,6 +54,11 @@ struct Lowering {
     aggregate_only: Vec<(&'static str, crate::source::Span)>,
     /// Behaviours lowered so far: the index of the one being lowered.
     behaviours_lowered: usize,
+    /// The declared parameters (`param`), by name: their index in `tuning`.
+    parameter_index: HashMap<String, usize>,
+    /// Parameters whose declaration failed: uses of them are not reported.
+    poisoned_parameters: HashSet<String>,
+    tuning: Tuning,
 }
 
 /// fuzzylite's integration resolution, the sampling of an aggregate fusion's
@@ -100,10 +105,113 @@ impl Lowering {
 
     /// A number's value, reporting NaN and infinities.
     fn number(&mut self, number: &ast::Number) -> f64 {
-        if !number.value.is_finite() {
+        let value = self.resolved(number);
+        if !value.is_finite() && number.parameters().next().is_none() {
             self.error(Problem::NotFinite.at(number.span));
         }
-        number.value
+        value
+    }
+
+    /// A number's value with its parameters' values, recording each use;
+    /// NaN (already reported) when a parameter is unknown.
+    fn resolved(&mut self, number: &ast::Number) -> f64 {
+        let mut unknown = Vec::new();
+        let value = number.evaluate(|name| match self.parameter_index.get(&name.text) {
+            Some(&index) => {
+                let parameter = &mut self.tuning.parameters[index];
+                parameter.uses.push(name.span);
+                Some(parameter.value)
+            }
+            None => {
+                unknown.push(name.clone());
+                None
+            }
+        });
+        for name in unknown {
+            if self.poisoned_parameters.contains(&name.text) {
+                continue;
+            }
+            let known = self
+                .tuning
+                .parameters
+                .iter()
+                .map(|p| p.name.clone())
+                .collect();
+            self.error(
+                Problem::UnknownParameter {
+                    name: name.text.clone(),
+                    known,
+                }
+                .at(name.span),
+            );
+        }
+        value.unwrap_or(f64::NAN)
+    }
+
+    /// A parameter's value or bound: a plain number, reported if it names a
+    /// parameter.
+    fn plain_number(&mut self, number: &ast::Number) -> Option<f64> {
+        let names: Vec<ast::Name> = number.parameters().cloned().collect();
+        for name in &names {
+            self.error(
+                Problem::ParameterInDeclaration {
+                    name: name.text.clone(),
+                }
+                .at(name.span),
+            );
+        }
+        if !names.is_empty() {
+            return None;
+        }
+        let value = self.number(number);
+        value.is_finite().then_some(value)
+    }
+
+    /// Every `param` and `keep coverage` of the file, before anything uses them.
+    fn parameters(&mut self, file: &ast::File) {
+        let mut names = Seen::new("parameter");
+        for item in &file.items {
+            match item {
+                ast::Item::Parameter(declared) => {
+                    if !names.insert(&declared.name, &mut self.diagnostics) {
+                        continue;
+                    }
+                    let value = self.plain_number(&declared.value);
+                    let min = self.plain_number(&declared.min);
+                    let max = self.plain_number(&declared.max);
+                    let (Some(value), Some(min), Some(max)) = (value, min, max) else {
+                        self.poisoned_parameters.insert(declared.name.text.clone());
+                        continue;
+                    };
+                    self.parameter_index
+                        .insert(declared.name.text.clone(), self.tuning.parameters.len());
+                    self.tuning.parameters.push(Parameter {
+                        name: declared.name.text.clone(),
+                        value,
+                        min,
+                        max,
+                        span: declared.name.span,
+                        value_span: declared.value.span,
+                        range_span: declared.range_span,
+                        uses: Vec::new(),
+                    });
+                }
+                ast::Item::KeepCoverage(degree) => {
+                    if self.tuning.keep_coverage.is_some() {
+                        self.error(
+                            Problem::RepeatedSetting {
+                                setting: "keep coverage",
+                            }
+                            .at(degree.span),
+                        );
+                        continue;
+                    }
+                    self.tuning.keep_coverage = self.plain_number(degree);
+                    self.tuning.keep_coverage_span = degree.span;
+                }
+                _ => {}
+            }
+        }
     }
 
     fn is_broken(&self, keyword: &str, name: &str) -> bool {
@@ -146,6 +254,7 @@ impl Lowering {
             .map(|b| (b.keyword.clone(), b.name.clone()))
             .collect();
         let broken_fusion = file.broken.iter().any(|b| b.keyword == "fusion");
+        self.parameters(file);
         let mut set_names = Seen::new("term set");
         let mut term_sets: HashMap<&str, LoweredTerms> = HashMap::new();
         for item in &file.items {
@@ -258,6 +367,7 @@ impl Lowering {
             fusion,
             alternatives,
             selected: None,
+            tuning: std::mem::take(&mut self.tuning),
         }
     }
 
@@ -273,9 +383,12 @@ impl Lowering {
                 .iter()
                 .enumerate()
                 .map(|(i, a)| {
-                    let infinite = a.value.is_infinite();
-                    if infinite && crate::membership::infinity_allowed(&def.shape.text, i) {
-                        a.value
+                    // An infinity is a literal: no parameter evaluates to one.
+                    let infinite = a.evaluate(|_| None).filter(|v| v.is_infinite());
+                    if let Some(value) = infinite
+                        && crate::membership::infinity_allowed(&def.shape.text, i)
+                    {
+                        value
                     } else {
                         self.number(a)
                     }
@@ -404,7 +517,8 @@ impl Lowering {
             universe_span: decl.universe_span,
             step_span: decl
                 .step
-                .or(decl.midpoints)
+                .as_ref()
+                .or(decl.midpoints.as_ref())
                 .map(|s| s.span)
                 .unwrap_or(decl.universe_span),
         };
@@ -887,7 +1001,7 @@ impl Lowering {
             weight,
             allow: lint_names(&rule.allow),
             span: rule.span,
-            weight_span: rule.weight.map(|w| w.span).unwrap_or(rule.span),
+            weight_span: rule.weight.as_ref().map(|w| w.span).unwrap_or(rule.span),
         })
     }
 

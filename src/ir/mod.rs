@@ -25,7 +25,7 @@ use crate::source::Span;
 use serde::{Deserialize, Serialize};
 
 /// Bumped whenever the serialised form changes incompatibly.
-pub const IR_VERSION: u32 = 2;
+pub const IR_VERSION: u32 = 3;
 
 /// A whole controller: variables, behaviours and how their outputs are fused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -43,6 +43,50 @@ pub struct Controller {
     /// The alternative that `fusion` is a copy of; `None` for the default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub selected: Option<String>,
+    /// What `bbfm tune` may change: every use of a parameter is already
+    /// resolved to its value above, so nothing else reads this.
+    #[serde(default, skip_serializing_if = "Tuning::is_empty")]
+    pub tuning: Tuning,
+}
+
+/// The file's tunable parameters and what tuning must keep.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Tuning {
+    /// In file order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub parameters: Vec<Parameter>,
+    /// `keep coverage DEGREE`: the least degree of the best term at every
+    /// point of every input's universe that tuning keeps.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub keep_coverage: Option<f64>,
+    #[serde(skip)]
+    pub keep_coverage_span: Span,
+}
+
+impl Tuning {
+    pub fn is_empty(&self) -> bool {
+        self.parameters.is_empty() && self.keep_coverage.is_none()
+    }
+}
+
+/// `param NAME = VALUE in [MIN, MAX]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameter {
+    pub name: String,
+    pub value: f64,
+    pub min: f64,
+    pub max: f64,
+    /// The name in its declaration.
+    #[serde(skip)]
+    pub span: Span,
+    /// The value as written: what a tuner rewrites.
+    #[serde(skip)]
+    pub value_span: Span,
+    #[serde(skip)]
+    pub range_span: Span,
+    /// Every number that names the parameter.
+    #[serde(skip)]
+    pub uses: Vec<Span>,
 }
 
 /// An input or output variable with its universe and linguistic terms.

@@ -194,3 +194,81 @@ fn disabling_a_behaviour_removes_it_from_every_fusion() {
         );
     }
 }
+
+#[test]
+fn parameters_resolve_to_their_values_everywhere_and_are_kept_with_their_uses() {
+    let with_parameters = "
+param at = 0.6 in [0.5, 0.9]
+param width = 0.2 in [0.1, 0.3]
+param strength = 0.2 in [0, 0.5]
+keep coverage 0.4
+terms d { N = sigmoid(-8, at)  F = sigmoid(8, 1.4) }
+input x in [0, 4] uses d
+input y in [0, 4] uses d
+output u in [0, 1] step 0.1 { S = gaussian(0, width)  L = gaussian(1, width) }
+behaviour b {
+  threshold strength
+  table (x, y) => (u) {
+    1: N - => S
+    F F => L
+  }
+  rule r: if x is not N or y is F then u is L with 0.5
+}
+fusion lexicographic { priority b  tolerance 0.01  tiebreak u largest }
+";
+    let (tuned, diagnostics) = lower_text(with_parameters);
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    let (plain, _) = lower_text(SMALL);
+    // The values are the literals': everything but the tuning equals (spans aside).
+    let mut without = tuned.clone();
+    without.tuning = Tuning::default();
+    let json = |c: &Controller| serde_json::to_value(c).expect("serialisable");
+    assert_eq!(json(&without), json(&plain));
+    let names: Vec<(&str, f64, usize)> = tuned
+        .tuning
+        .parameters
+        .iter()
+        .map(|p| (p.name.as_str(), p.value, p.uses.len()))
+        .collect();
+    assert_eq!(
+        names,
+        [("at", 0.6, 1), ("width", 0.2, 2), ("strength", 0.2, 1)]
+    );
+    assert_eq!(tuned.tuning.keep_coverage, Some(0.4));
+    let at = &tuned.tuning.parameters[0];
+    assert_eq!(
+        &with_parameters[at.value_span.start..at.value_span.end],
+        "0.6"
+    );
+    assert_eq!(&with_parameters[at.uses[0].start..at.uses[0].end], "at");
+}
+
+#[test]
+fn a_negated_parameter_mirrors_its_term() {
+    let (c, diagnostics) = lower_text(
+        "param turn = 0.6 in [0.3, 0.9]
+input a in [-pi, pi] { N = gaussian(-turn, 0.3)  P = gaussian(turn, 0.3)  W = gaussian(0, turn/2) }
+output u in [0, 1] step 0.1 { S = gaussian(0, 0.2) }
+behaviour b { table (a) => (u) { N => S } }
+fusion lexicographic { priority b  tolerance 0  tiebreak u largest }",
+    );
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    let shapes: Vec<&Shape> = c.inputs[0].terms.iter().map(|t| &t.shape).collect();
+    assert_eq!(
+        shapes,
+        [
+            &Shape::Gaussian {
+                center: -0.6,
+                sigma: 0.3
+            },
+            &Shape::Gaussian {
+                center: 0.6,
+                sigma: 0.3
+            },
+            &Shape::Gaussian {
+                center: 0.0,
+                sigma: 0.3
+            },
+        ]
+    );
+}

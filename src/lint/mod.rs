@@ -25,6 +25,7 @@ mod shadowed_rule;
 mod term_outside_universe;
 mod term_set_gap;
 mod terms_out_of_order;
+mod unused_parameter;
 mod unused_term;
 mod unused_variable;
 
@@ -134,6 +135,7 @@ pub const LINTS: &[Lint] = &[
     behaviour_never_narrows::LINT,
     discontinuous_rules::LINT,
     constant_context::LINT,
+    unused_parameter::LINT,
 ];
 
 /// The pseudo-lint for `allow(...)` naming no lint.

@@ -9,11 +9,69 @@ pub struct Name {
     pub span: Span,
 }
 
-/// A numeric literal (`-pi/2`, `30deg`) and its value in plain units (radians for `deg`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A number as written (`-pi/2`, `30deg`, `2*near_at`): factors multiplied or
+/// divided left to right, starting from 1. Literals are in plain units
+/// (radians for `deg`); parameter names are resolved by the IR.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Number {
-    pub value: f64,
+    pub factors: Vec<Factor>,
     pub span: Span,
+}
+
+/// One factor of a number and whether it divides (`/`) or multiplies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Factor {
+    pub divides: bool,
+    pub value: FactorValue,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum FactorValue {
+    Literal(f64),
+    /// `near_at` or `-near_at`.
+    Parameter {
+        name: Name,
+        negated: bool,
+    },
+}
+
+impl Number {
+    /// A plain number, as a single literal factor.
+    pub fn literal(value: f64, span: Span) -> Number {
+        Number {
+            factors: vec![Factor {
+                divides: false,
+                value: FactorValue::Literal(value),
+            }],
+            span,
+        }
+    }
+
+    /// The parameter names this number uses, in order.
+    pub fn parameters(&self) -> impl Iterator<Item = &Name> {
+        self.factors.iter().filter_map(|f| match &f.value {
+            FactorValue::Parameter { name, .. } => Some(name),
+            FactorValue::Literal(_) => None,
+        })
+    }
+
+    /// The value, with each parameter's value from `value_of`; `None` when
+    /// some parameter has none. Folded left to right from 1, so a plain
+    /// literal is its value bit for bit.
+    pub fn evaluate(&self, mut value_of: impl FnMut(&Name) -> Option<f64>) -> Option<f64> {
+        let mut value = 1.0;
+        for factor in &self.factors {
+            let f = match &factor.value {
+                FactorValue::Literal(v) => *v,
+                FactorValue::Parameter { name, negated } => {
+                    let v = value_of(name)?;
+                    if *negated { -v } else { v }
+                }
+            };
+            value = if factor.divides { value / f } else { value * f };
+        }
+        Some(value)
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -33,10 +91,25 @@ pub struct BrokenItem {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Item {
+    Parameter(Parameter),
+    /// `keep coverage DEGREE`.
+    KeepCoverage(Number),
     TermSet(TermSet),
     Variable(Variable),
     Behaviour(Behaviour),
     Fusion(Fusion),
+}
+
+/// `param NAME = VALUE in [MIN, MAX]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    pub name: Name,
+    pub value: Number,
+    pub min: Number,
+    pub max: Number,
+    /// `[MIN, MAX]`.
+    pub range_span: Span,
+    pub span: Span,
 }
 
 /// `terms NAME { ... }`.

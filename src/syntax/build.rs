@@ -43,6 +43,9 @@ fn parts(pair: Pair<Rule>) -> Vec<Pair<Rule>> {
                     | Rule::arrow
                     | Rule::greater
                     | Rule::kw_terms
+                    | Rule::kw_param
+                    | Rule::kw_keep
+                    | Rule::kw_coverage
                     | Rule::kw_input
                     | Rule::kw_output
                     | Rule::kw_behaviour
@@ -96,6 +99,12 @@ impl<'t> Builder<'t> {
         let mut broken = Vec::new();
         for part in parts(pair) {
             match part.as_rule() {
+                Rule::param_decl => items.push(Item::Parameter(parameter(part))),
+                Rule::keep_coverage => {
+                    if let Some(degree) = parts(part).into_iter().next().map(number) {
+                        items.push(Item::KeepCoverage(degree));
+                    }
+                }
                 Rule::term_set => items.push(Item::TermSet(self.term_set(part))),
                 Rule::input_decl => items.push(Item::Variable(self.variable(part, Role::Input))),
                 Rule::output_decl => items.push(Item::Variable(self.variable(part, Role::Output))),
@@ -467,7 +476,7 @@ fn broken_item(text: &str) -> Option<BrokenItem> {
     let keyword = words.next()?;
     let keyword = match keyword {
         "behavior" => "behaviour",
-        "terms" | "input" | "output" | "behaviour" | "fusion" => keyword,
+        "param" | "terms" | "input" | "output" | "behaviour" | "fusion" => keyword,
         _ => return None,
     };
     Some(BrokenItem {
@@ -568,25 +577,49 @@ fn is_test(pair: Pair<Rule>) -> Expr {
     }
 }
 
-/// Evaluates `factor (* | /) factor ...` left to right; `deg` converts to radians.
+/// `param NAME = VALUE in [MIN, MAX]`.
+fn parameter(pair: Pair<Rule>) -> Parameter {
+    let whole = span(&pair);
+    let mut inner = parts(pair).into_iter();
+    let param_name = name(inner.next().expect("grammar: param has a name"));
+    let value = number(inner.next().expect("grammar: param has a value"));
+    let range = inner.next().expect("grammar: param has a range");
+    let range_span = span(&range);
+    let mut bounds = parts(range).into_iter().map(number);
+    let min = bounds.next().expect("grammar: a range has a min");
+    let max = bounds.next().expect("grammar: a range has a max");
+    Parameter {
+        name: param_name,
+        value,
+        min,
+        max,
+        range_span,
+        span: whole,
+    }
+}
+
+/// `factor (* | /) factor ...`, kept as written; `deg` converts to radians.
 fn number(pair: Pair<Rule>) -> Number {
     let whole = span(&pair);
-    let mut value = 1.0;
-    let mut dividing = false;
+    let mut factors = Vec::new();
+    let mut divides = false;
     for part in pair.into_inner() {
         match part.as_rule() {
-            Rule::mul_op => dividing = part.as_str() == "/",
-            Rule::factor => {
-                let f = factor(part);
-                value = if dividing { value / f } else { value * f };
-            }
+            Rule::mul_op => divides = part.as_str() == "/",
+            Rule::factor => factors.push(Factor {
+                divides,
+                value: factor(part),
+            }),
             _ => {}
         }
     }
-    Number { value, span: whole }
+    Number {
+        factors,
+        span: whole,
+    }
 }
 
-fn factor(pair: Pair<Rule>) -> f64 {
+fn factor(pair: Pair<Rule>) -> FactorValue {
     let mut sign = 1.0;
     let mut magnitude = f64::NAN;
     let mut scale = 1.0;
@@ -598,8 +631,14 @@ fn factor(pair: Pair<Rule>) -> f64 {
             Rule::kw_pi => magnitude = std::f64::consts::PI,
             Rule::kw_inf => magnitude = f64::INFINITY,
             Rule::degrees => scale = std::f64::consts::PI / 180.0,
+            Rule::param_ref => {
+                return FactorValue::Parameter {
+                    name: name(part),
+                    negated: sign < 0.0,
+                };
+            }
             _ => {}
         }
     }
-    sign * magnitude * scale
+    FactorValue::Literal(sign * magnitude * scale)
 }

@@ -75,7 +75,11 @@ fn phrase(rule: Rule) -> &'static str {
         arrow => "`=>`",
         greater => "`>`",
         name | ident => "a name",
-        number | factor | float | minus | kw_pi | kw_inf => "a number",
+        number | factor | float | minus | kw_pi | kw_inf | param_ref | reserved => "a number",
+        kw_param | param_decl => "`param`",
+        param_range => "`[`",
+        kw_keep | keep_coverage => "`keep`",
+        kw_coverage => "`coverage`",
         degrees => "`deg`",
         mul_op => "`*` or `/`",
         kw_terms => "`terms`",
@@ -117,7 +121,7 @@ fn phrase(rule: Rule) -> &'static str {
         kw_defuzzify | defuzzify_stmt => "`defuzzify`",
         fusion_label => "a fusion name `NAME:`",
         item_keyword | term_set | input_decl | output_decl | behaviour | fusion => {
-            "an item (`terms`, `input`, `output`, `behaviour` or `fusion`)"
+            "an item (`param`, `terms`, `input`, `output`, `behaviour` or `fusion`)"
         }
         term_def => "a term definition `NAME = shape(...)`",
         shape => "a shape",
@@ -131,7 +135,7 @@ fn phrase(rule: Rule) -> &'static str {
         // The catch-alls fail only where a real statement could not start
         // either; the statements themselves are already among the positives.
         bad_behaviour_stmt | bad_fusion_stmt | bad_term_def | bad_row => "",
-        item_alone => "an item (`terms`, `input`, `output`, `behaviour` or `fusion`)",
+        item_alone => "an item (`param`, `terms`, `input`, `output`, `behaviour` or `fusion`)",
         term_def_alone => "a term definition `NAME = shape(...)`",
         behaviour_stmt_alone => {
             "`threshold`, `table`, `rule` or an operator (`conjunction NAME` on one line)"

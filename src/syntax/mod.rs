@@ -66,6 +66,8 @@ fn nesting_error(text: &str) -> Option<Diagnostic> {
         if line_start {
             let rest = text[i..].trim_start_matches([' ', '\t']);
             if [
+                "param",
+                "keep",
                 "terms",
                 "input",
                 "output",

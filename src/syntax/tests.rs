@@ -1,6 +1,11 @@
 use super::ast::*;
 use super::parse;
 
+/// A number without parameters.
+fn value(number: &Number) -> f64 {
+    number.evaluate(|_| None).expect("a literal")
+}
+
 fn ok(text: &str) -> File {
     let (file, diagnostics) = parse(text);
     assert!(diagnostics.is_empty(), "{diagnostics:#?}");
@@ -13,13 +18,13 @@ fn parses_numbers_with_pi_degrees_and_signs() {
     let Item::Variable(v) = &file.items[0] else {
         panic!("a variable")
     };
-    assert_eq!(v.min.value, -std::f64::consts::PI);
-    assert!((v.max.value - 3.0 * std::f64::consts::PI / 4.0).abs() < 1e-15);
+    assert_eq!(value(&v.min), -std::f64::consts::PI);
+    assert!((value(&v.max) - 3.0 * std::f64::consts::PI / 4.0).abs() < 1e-15);
     let TermSource::Inline(terms) = &v.terms else {
         panic!("inline terms")
     };
-    assert!((terms[0].args[0].value - std::f64::consts::PI / 6.0).abs() < 1e-15);
-    assert_eq!(terms[0].args[1].value, -0.1);
+    assert!((value(&terms[0].args[0]) - std::f64::consts::PI / 6.0).abs() < 1e-15);
+    assert_eq!(value(&terms[0].args[1]), -0.1);
 }
 
 #[test]
@@ -55,7 +60,7 @@ fn parses_rule_statements_with_precedence() {
     };
     assert!(matches!(&parts[1], Expr::And(inner) if inner.len() == 2));
     assert_eq!(r.consequents.len(), 2);
-    assert_eq!(r.weight.map(|w| w.value), Some(0.5));
+    assert_eq!(r.weight.as_ref().map(value), Some(0.5));
 }
 
 #[test]
@@ -108,5 +113,48 @@ fn long_not_chains_are_refused_but_ordinary_nots_are_not() {
     assert!(
         diagnostics.iter().all(|d| d.code != "E0003"),
         "{diagnostics:#?}"
+    );
+}
+
+#[test]
+fn parses_parameters_and_numbers_that_name_them() {
+    let file = ok("param near_at = 35deg in [0.5, 0.9]\nkeep coverage 0.4\n\
+                   input a in [0, 4] { N = sigmoid(-near_at, 2*near_at/pi) }");
+    let Item::Parameter(p) = &file.items[0] else {
+        panic!("{:?}", file.items[0])
+    };
+    assert_eq!(p.name.text, "near_at");
+    assert!((value(&p.value) - 35f64.to_radians()).abs() < 1e-15);
+    assert_eq!((value(&p.min), value(&p.max)), (0.5, 0.9));
+    assert!(matches!(&file.items[1], Item::KeepCoverage(n) if value(n) == 0.4));
+    let Item::Variable(v) = &file.items[2] else {
+        panic!("{:?}", file.items[2])
+    };
+    let TermSource::Inline(terms) = &v.terms else {
+        panic!("{:?}", v.terms)
+    };
+    let lookup = |n: &Name| (n.text == "near_at").then_some(0.5);
+    assert_eq!(terms[0].args[0].evaluate(lookup), Some(-0.5));
+    assert_eq!(
+        terms[0].args[1].evaluate(lookup),
+        Some(2.0 * 0.5 / std::f64::consts::PI)
+    );
+    let names: Vec<&str> = terms[0].args[1]
+        .parameters()
+        .map(|n| n.text.as_str())
+        .collect();
+    assert_eq!(names, ["near_at"]);
+    assert_eq!(terms[0].args[0].evaluate(|_| None), None);
+}
+
+#[test]
+fn a_keyword_is_never_read_as_a_parameter() {
+    // `threshold` with its number left out: the next statement is not its value.
+    let (_, diagnostics) = parse("behaviour b {\n  threshold\n  partial\n}");
+    assert_eq!(diagnostics.len(), 1, "{diagnostics:#?}");
+    assert!(
+        diagnostics[0].message.contains("expected a number"),
+        "{}",
+        diagnostics[0].message
     );
 }

@@ -176,8 +176,10 @@ fn ir_and_tables_are_json_with_a_version() {
         assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
         let value: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
         assert_eq!(value["version"], version);
-        assert_eq!(version, 2);
     }
+    // Bumped when the IR gained its tuning parameters.
+    assert_eq!(bbfm::ir::IR_VERSION, 3);
+    assert_eq!(bbfm::compile::TABLES_VERSION, 2);
 }
 
 #[test]
