@@ -47,6 +47,7 @@ mod import;
 mod lint;
 mod sim;
 mod table_input;
+mod tune;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -96,6 +97,8 @@ enum Command {
     Export(export::ExportArgs),
     /// Write another tool's controller (fuzzylite FLL) as a bbfm rule file.
     Import(import::ImportArgs),
+    /// Tune a rule file's `param`s for a set of worlds with CMA-ES; writes the tuned file and a report.
+    Tune(tune::TuneArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -124,6 +127,7 @@ pub fn main() -> ExitCode {
         Some(Command::Tables { file }) => dump::tables(&file),
         Some(Command::Export(args)) => export::run(&args),
         Some(Command::Import(args)) => import::run(&args),
+        Some(Command::Tune(args)) => tune::run(&args),
     };
     ExitCode::from(code)
 }

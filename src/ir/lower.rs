@@ -193,6 +193,8 @@ impl Lowering {
                         span: declared.name.span,
                         value_span: declared.value.span,
                         range_span: declared.range_span,
+                        min_span: declared.min.span,
+                        max_span: declared.max.span,
                         uses: Vec::new(),
                     });
                 }

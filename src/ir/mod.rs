@@ -84,6 +84,11 @@ pub struct Parameter {
     pub value_span: Span,
     #[serde(skip)]
     pub range_span: Span,
+    /// The range's bounds as written.
+    #[serde(skip)]
+    pub min_span: Span,
+    #[serde(skip)]
+    pub max_span: Span,
     /// Every number that names the parameter.
     #[serde(skip)]
     pub uses: Vec<Span>,
