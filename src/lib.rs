@@ -25,3 +25,4 @@ pub mod sim;
 pub mod source;
 pub mod suggest;
 pub mod syntax;
+pub mod worlds;

@@ -47,6 +47,7 @@ mod import;
 mod lint;
 mod sim;
 mod table_input;
+mod worlds;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -96,6 +97,9 @@ enum Command {
     Export(export::ExportArgs),
     /// Write another tool's controller (fuzzylite FLL) as a bbfm rule file.
     Import(import::ImportArgs),
+    /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
+    #[command(subcommand)]
+    Worlds(worlds::WorldsCommand),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -124,6 +128,7 @@ pub fn main() -> ExitCode {
         Some(Command::Tables { file }) => dump::tables(&file),
         Some(Command::Export(args)) => export::run(&args),
         Some(Command::Import(args)) => import::run(&args),
+        Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)
 }

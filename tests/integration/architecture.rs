@@ -115,6 +115,16 @@ fn baselines_know_the_simulator_and_nothing_of_rule_files() {
 }
 
 #[test]
+fn the_world_generator_knows_the_simulator_and_the_generator_alone() {
+    for (file, module) in references("worlds") {
+        assert!(
+            ["sim", "rng"].contains(&module.as_str()),
+            "{file} refers to crate::{module}"
+        );
+    }
+}
+
+#[test]
 fn nothing_outside_syntax_names_pest() {
     for path in files_with_extension("src", "rs") {
         let name = relative(&path);

@@ -24,3 +24,4 @@ mod sim;
 mod sim_cli;
 mod sim_map;
 mod takagi_sugeno;
+mod worlds;
