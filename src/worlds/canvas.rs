@@ -22,6 +22,17 @@ pub fn empty(width_m: f64, height_m: f64) -> Grid {
     }
 }
 
+/// `v` moved to the centre of its map cell, so that coordinates written with
+/// three decimals are exact and the start and goal cells are the ones checked.
+pub fn snap(v: f64) -> f64 {
+    ((v / RESOLUTION_M).floor() + 0.5) * RESOLUTION_M
+}
+
+/// A point moved to the centre of its map cell (see `snap`).
+pub fn snap_point(p: Point) -> Point {
+    Point::new(snap(p.x), snap(p.y))
+}
+
 /// The centre of a cell.
 pub fn centre(grid: &Grid, col: usize, row: usize) -> Point {
     grid.origin + nalgebra::Vector2::new(col as f64 + 0.5, row as f64 + 0.5) * grid.resolution

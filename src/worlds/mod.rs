@@ -7,12 +7,15 @@
 //! number of threads. It imports `sim` for geometry and the grid type and
 //! `rng` for the seeded draws, nothing else of the crate.
 
+pub mod boxes;
 pub mod canvas;
 pub mod clearance;
 pub mod emit;
 pub mod metrics;
 pub mod obstacle_field;
+pub mod office;
 pub mod path;
+pub mod trap;
 
 use crate::rng::Noise;
 use crate::sim::geometry::Point;
@@ -27,33 +30,81 @@ use rayon::prelude::*;
 pub enum Kind {
     /// BARN's cellular-automaton obstacle field between a start and a goal area.
     ObstacleField,
+    /// Rooms on both sides of a corridor, start and goal in different rooms.
+    Office,
+    /// A U-shaped trap across the straight line to the goal.
+    UTrap,
+    /// An E-shaped trap (two pockets) across the straight line to the goal.
+    ETrap,
+    /// Random boxes and round posts in an open room.
+    Boxes,
 }
 
 impl Kind {
-    pub const ALL: [Kind; 1] = [Kind::ObstacleField];
+    pub const ALL: [Kind; 5] = [
+        Kind::ObstacleField,
+        Kind::Office,
+        Kind::UTrap,
+        Kind::ETrap,
+        Kind::Boxes,
+    ];
 
     /// The name on the command line and in file names.
     pub fn name(self) -> &'static str {
         match self {
             Kind::ObstacleField => "obstacle-field",
+            Kind::Office => "office",
+            Kind::UTrap => "u-trap",
+            Kind::ETrap => "e-trap",
+            Kind::Boxes => "boxes",
         }
     }
 
+    /// Another name a kind answers to: corridors and rooms are an office.
+    const ALIASES: [(&'static str, Kind); 1] = [("corridors", Kind::Office)];
+
     pub fn from_name(name: &str) -> Option<Kind> {
-        Kind::ALL.into_iter().find(|k| k.name() == name)
+        Kind::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .or_else(|| {
+                Kind::ALIASES
+                    .iter()
+                    .find(|(a, _)| *a == name)
+                    .map(|(_, k)| *k)
+            })
     }
 
-    /// Every kind's name, for messages: "a, b, c".
+    /// Every kind's name, for messages: "a, b (or c), d".
     pub fn names() -> String {
-        Kind::ALL.map(Kind::name).join(", ")
+        Kind::ALL
+            .map(|k| match Kind::ALIASES.iter().find(|(_, of)| *of == k) {
+                Some((alias, _)) => format!("{} (or {alias})", k.name()),
+                None => k.name().to_string(),
+            })
+            .join(", ")
     }
 
     /// One random draft of this kind, before the solvability check.
     fn draft(self, rng: &mut Noise) -> Draft {
         match self {
             Kind::ObstacleField => obstacle_field::draft(rng),
+            Kind::Office => office::draft(rng),
+            Kind::UTrap => trap::draft(rng, trap::Shape::U),
+            Kind::ETrap => trap::draft(rng, trap::Shape::E),
+            Kind::Boxes => boxes::draft(rng),
         }
     }
+}
+
+/// Uniform in [lo, hi).
+pub fn between(rng: &mut Noise, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * rng.uniform()
+}
+
+/// Uniform among lo..=hi.
+pub fn integer_between(rng: &mut Noise, lo: u64, hi: u64) -> u64 {
+    lo + rng.next_u64() % (hi - lo + 1)
 }
 
 /// The robot a set is for: its speed limits and control period go into every scenario.

@@ -5,7 +5,7 @@
 //! robot has to go through the field, not round it.
 
 use super::Draft;
-use super::canvas::{RESOLUTION_M, border, empty, fill_box};
+use super::canvas::{border, empty, fill_box, snap};
 use crate::rng::Noise;
 use crate::sim::geometry::Point;
 
@@ -46,12 +46,6 @@ pub fn smooth(field: &[bool], n: usize) -> Vec<bool> {
             neighbours >= 5 || (field[i] && neighbours >= 4)
         })
         .collect()
-}
-
-/// `v` moved to the centre of its map cell, so that coordinates written with
-/// three decimals are exact and the start and goal cells are the ones checked.
-pub fn snap(v: f64) -> f64 {
-    ((v / RESOLUTION_M).floor() + 0.5) * RESOLUTION_M
 }
 
 pub fn draft(rng: &mut Noise) -> Draft {

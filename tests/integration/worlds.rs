@@ -113,6 +113,19 @@ fn solvable(grid: &Grid, start: (f64, f64), goal: (f64, f64), half_width: f64) -
     false
 }
 
+/// Whether the straight segment from `a` to `b` crosses an occupied cell.
+fn blocked(grid: &Grid, a: (f64, f64), b: (f64, f64)) -> bool {
+    (0..=1000).any(|k| {
+        let t = k as f64 / 1000.0;
+        let (x, y) = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+        let (c, r) = (
+            (x / grid.resolution) as usize,
+            (y / grid.resolution) as usize,
+        );
+        grid.occupied[r * grid.width + c]
+    })
+}
+
 #[test]
 fn every_kind_gives_solvable_worlds_that_sim_loads() {
     for kind in Kind::ALL {
@@ -140,6 +153,13 @@ fn every_kind_gives_solvable_worlds_that_sim_loads() {
                 "{} is not solvable",
                 world.name
             );
+            if matches!(kind, Kind::UTrap | Kind::ETrap) {
+                assert!(
+                    blocked(&d.grid, (d.start.x, d.start.y), (d.goal.x, d.goal.y)),
+                    "{}: the straight line misses the trap",
+                    world.name
+                );
+            }
             let toml = String::from_utf8(
                 files[&Path::new("set").join(format!("{}.toml", world.name))].clone(),
             )
