@@ -48,6 +48,7 @@ mod lint;
 mod sim;
 mod table_input;
 mod tune;
+mod worlds;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -99,6 +100,9 @@ enum Command {
     Import(import::ImportArgs),
     /// Tune a rule file's `param`s for a set of worlds with CMA-ES; writes the tuned file and a report.
     Tune(tune::TuneArgs),
+    /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
+    #[command(subcommand)]
+    Worlds(worlds::WorldsCommand),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -128,6 +132,7 @@ pub fn main() -> ExitCode {
         Some(Command::Export(args)) => export::run(&args),
         Some(Command::Import(args)) => import::run(&args),
         Some(Command::Tune(args)) => tune::run(&args),
+        Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)
 }

@@ -25,3 +25,4 @@ mod sim_cli;
 mod sim_map;
 mod takagi_sugeno;
 mod tune;
+mod worlds;
