@@ -176,14 +176,29 @@ fn watch_reruns_on_change_and_keeps_the_last_good_controller() {
     let first = stdout.until("| scenario1 | 1 |");
     stderr.until("[watch] watching");
     // A broken edit: diagnostics, and the last good controller is kept.
-    std::fs::write(&rules, good.replace("threshold 0.4", "threshold 0.4 oops")).expect("write");
+    // The edits name text of rules/bbfm.bbfm; each must really change it.
+    let edit = |from: &str, to: &str| {
+        assert!(
+            good.contains(from),
+            "rules/bbfm.bbfm no longer has `{from}`"
+        );
+        good.replace(from, to)
+    };
+    std::fs::write(
+        &rules,
+        edit(
+            "threshold avoid_threshold",
+            "threshold avoid_threshold oops",
+        ),
+    )
+    .expect("write");
     let complaint = stderr.until("keeping the last good controller");
     assert!(complaint.contains("rules.bbfm:"), "{complaint}");
     assert!(complaint.contains("error"), "{complaint}");
     // A good edit that changes the behaviour: a slower top speed shows in the table.
     std::fs::write(
         &rules,
-        good.replace("L = gaussian(1.3, 0.3)", "L = gaussian(0.5, 0.1)"),
+        edit("L = gaussian(1.3, u_fast_width)", "L = gaussian(0.5, 0.1)"),
     )
     .expect("write");
     let second = stdout.until("| scenario1 | 1 |");

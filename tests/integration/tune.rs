@@ -255,7 +255,7 @@ fn bad_arguments_and_untunable_files_are_clear_errors() {
     assert!(stderr.contains("cannot read the world folder"), "{stderr}");
     let plain = bbfm(&[
         "tune",
-        "rules/bbfm.bbfm",
+        "rules/bbfm-plus.bbfm",
         "--worlds",
         "tests/data/tune/worlds",
         "--budget",
