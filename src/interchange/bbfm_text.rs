@@ -603,7 +603,10 @@ fusion aggregate {
     #[test]
     fn the_bundled_controller_reads_back_to_the_same_ir() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/rules/bbfm.bbfm");
-        let controller = lowered(&std::fs::read_to_string(path).expect("rules"));
+        let mut controller = lowered(&std::fs::read_to_string(path).expect("rules"));
+        // The text carries the numbers the engine sees, not the file's `param`
+        // declarations (they are for `bbfm tune`; an imported engine has none).
+        controller.tuning = Default::default();
         let text = write(&controller, "").expect("expressible");
         assert_eq!(meaning(&lowered(&text)), meaning(&controller), "{text}");
     }
