@@ -1,6 +1,9 @@
 //! What tuning keeps of the original controller, beyond what `check`
-//! rejects: the order of every variable's terms along its universe, and the
-//! coverage of every input's partition.
+//! rejects: the order of every input's terms along its universe, and the
+//! coverage of every input's partition. Outputs are not ordered: their
+//! terms are consequents, and in a lexicographic controller many are
+//! permissions ("u at most 0.3", "any left turn") whose extents may cross
+//! one another legitimately; `check` still rejects a malformed shape.
 //!
 //! - **Order**: each term is placed at its centre (a Gaussian's centre, a
 //!   sigmoid's inflection, a triangle's peak, the middle of a trapezoid's or
@@ -24,7 +27,7 @@ pub const COVERAGE_SAMPLES: usize = 1001;
 /// What a candidate must keep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Constraints {
-    /// Per variable (inputs, then outputs): its term indices in the order of
+    /// Per input: its term indices in the order of
     /// their centres in the original, and whether each neighbour pair was
     /// strictly ordered.
     orders: Vec<(Vec<usize>, Vec<bool>)>,
@@ -95,7 +98,7 @@ impl Constraints {
 }
 
 fn variables(c: &Controller) -> impl Iterator<Item = &Variable> {
-    c.inputs.iter().chain(&c.outputs)
+    c.inputs.iter()
 }
 
 /// Where a term lies along its variable's universe.

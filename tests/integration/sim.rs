@@ -311,3 +311,56 @@ fn a_held_reading_falls_at_once_and_rises_at_half_a_metre_per_second() {
         "{u:?}"
     );
 }
+
+/// Every bundled world has room for the robot: a path from the start to the
+/// goal on a 5 cm lattice whose points all keep the body radius clear of
+/// every obstacle. (The first office1 reconstruction had none: its two
+/// bulkhead corners were 0.35 m apart, less than the 0.4 m body.)
+#[test]
+fn every_bundled_world_has_room_for_the_robot() {
+    use bbfm::sim::geometry::Point;
+    use std::collections::VecDeque;
+    const CELL: f64 = 0.05;
+    for path in files_with_extension("scenarios", "toml") {
+        let file = source(&relative(&path));
+        let read = |p: &Path| std::fs::read(p).map_err(|e| e.to_string());
+        let s = load(&file, path.parent().expect("a folder"), &read).expect("loads");
+        let (lo, hi) = s.world.bounds().expect("obstacles");
+        let (cols, rows) = (
+            ((hi.x - lo.x) / CELL).ceil() as usize + 1,
+            ((hi.y - lo.y) / CELL).ceil() as usize + 1,
+        );
+        let at = |c: usize, r: usize| Point::new(lo.x + c as f64 * CELL, lo.y + r as f64 * CELL);
+        let cell = |p: Point| {
+            (
+                ((p.x - lo.x) / CELL).round() as usize,
+                ((p.y - lo.y) / CELL).round() as usize,
+            )
+        };
+        let free =
+            |(c, r): (usize, usize)| s.world.clearance(&at(c, r), 1.0) >= s.robot.body_radius_m;
+        let (start, goal) = (cell(s.start.position), cell(s.goal));
+        let mut seen = vec![false; cols * rows];
+        let mut queue = VecDeque::from([start]);
+        seen[start.1 * cols + start.0] = true;
+        let mut reached = false;
+        while let Some((c, r)) = queue.pop_front() {
+            if (c, r) == goal {
+                reached = true;
+                break;
+            }
+            for (dc, dr) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
+                let (nc, nr) = (c as i64 + dc, r as i64 + dr);
+                if nc < 0 || nr < 0 || nc >= cols as i64 || nr >= rows as i64 {
+                    continue;
+                }
+                let next = (nc as usize, nr as usize);
+                if !seen[next.1 * cols + next.0] && free(next) {
+                    seen[next.1 * cols + next.0] = true;
+                    queue.push_back(next);
+                }
+            }
+        }
+        assert!(reached, "{}: no path keeps the body clear", s.name);
+    }
+}
