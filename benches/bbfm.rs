@@ -53,6 +53,31 @@ fn decide(c: &mut Criterion) {
     );
 }
 
+/// One decision of the extended controller (`rules/bbfm-plus.bbfm`: 7
+/// behaviours, 10 inputs, 3 outputs), wall-following in a trap.
+fn decide_extended(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/rules/bbfm-plus.bbfm");
+    let file = SourceFile::new(
+        "rules/bbfm-plus.bbfm",
+        std::fs::read_to_string(path).expect("rules/bbfm-plus.bbfm"),
+    );
+    let (_, tables) = bbfm::frontend::build(&file).expect("the extended controller compiles");
+    let mut engine = Engine::new(tables);
+    // d_f_hold d_3_hold d_6_hold d_l d_r alpha rho omega_prev follow_prev stall_s
+    let inputs = [0.6, 0.3, 2.0, 1.5, 0.35, 2.4, 4.0, 0.2, 0.75, 6.0];
+    c.bench_function(
+        "decide rules/bbfm-plus.bbfm (one situation, trace off)",
+        |b| {
+            b.iter(|| {
+                engine
+                    .decide(black_box(&inputs))
+                    .map(|d| d[0])
+                    .unwrap_or(f64::NAN)
+            })
+        },
+    );
+}
+
 /// Inputs d_l, d_f, d_r, alpha, rho, e_d: a few situations of the rule file's
 /// comments, then seeded random ones, half of them with an obstacle within
 /// 1 m so that obstacle avoidance (and at times local-minimum avoidance) acts.
@@ -105,6 +130,6 @@ fn lint(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = decide, front_end, lint
+    targets = decide, decide_extended, front_end, lint
 }
 criterion_main!(benches);

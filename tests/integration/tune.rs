@@ -253,9 +253,10 @@ fn bad_arguments_and_untunable_files_are_clear_errors() {
     ]);
     assert_eq!(code, Some(2));
     assert!(stderr.contains("cannot read the world folder"), "{stderr}");
+    let never = std::env::temp_dir().join(format!("bbfm-never-{}.bbfm", std::process::id()));
     let plain = bbfm(&[
         "tune",
-        "rules/bbfm-plus.bbfm",
+        "tests/data/tune/no-parameters.bbfm",
         "--worlds",
         "tests/data/tune/worlds",
         "--budget",
@@ -263,7 +264,7 @@ fn bad_arguments_and_untunable_files_are_clear_errors() {
         "--population",
         "6",
         "-o",
-        "/tmp/never.bbfm",
+        never.to_str().expect("utf-8 path"),
     ]);
     assert_eq!(plain.status.code(), Some(1));
     assert!(
@@ -271,5 +272,5 @@ fn bad_arguments_and_untunable_files_are_clear_errors() {
         "{}",
         String::from_utf8_lossy(&plain.stderr)
     );
-    assert!(!Path::new("/tmp/never.bbfm").exists());
+    assert!(!never.exists());
 }
