@@ -4,9 +4,10 @@
 
 use super::context::{Context, Sampled, num};
 
-/// Calls `visit` at every point of the product of `samples` over `inputs`,
-/// with the sample index per listed input and the flat membership vector
-/// (entries of other inputs are 0).
+/// Calls `visit` at every point of the product of `samples` over `inputs`
+/// (above `MAX_WALK` points, at `RANDOM_SAMPLES` seeded random ones), with
+/// the sample index per listed input and the flat membership vector (entries
+/// of other inputs are 0).
 pub fn walk(
     context: &Context,
     inputs: &[usize],
@@ -17,6 +18,26 @@ pub fn walk(
     let mut memberships = vec![0.0; tables.input_terms.len()];
     let mut index = vec![0usize; inputs.len()];
     if inputs.iter().any(|&i| samples[i].points.is_empty()) {
+        return;
+    }
+    let set = |index: &[usize], memberships: &mut [f64]| {
+        for (slot, &input) in inputs.iter().enumerate() {
+            let first = tables.inputs[input].first_term;
+            for (t, m) in samples[input].memberships.iter().enumerate() {
+                memberships[first + t] = m[index[slot]];
+            }
+        }
+    };
+    // A grid too large to walk (expressions over many inputs) is sampled.
+    if let Sampling::Random(count) = Sampling::of(inputs, samples) {
+        let mut rng = crate::rng::Noise::new(0x5EED);
+        for _ in 0..count {
+            for (slot, &input) in inputs.iter().enumerate() {
+                index[slot] = (rng.next_u64() % samples[input].points.len() as u64) as usize;
+            }
+            set(&index, &mut memberships);
+            visit(&index, &memberships);
+        }
         return;
     }
     loop {
@@ -169,6 +190,13 @@ pub fn uncovered(
 /// Product grids above this many points are sampled at random (seeded), not walked.
 pub const MAX_WALK: f64 = 4_000_000.0;
 
+/// How many points a random sample of a larger grid draws. Far fewer than
+/// `MAX_WALK`: a walk is exhaustive, a sample is evidence either way, and the
+/// lints sample once per rule and per behaviour, so a 10-input controller
+/// (`rules/bbfm-plus.bbfm`: grids of 1e10 points) is linted in seconds, not
+/// in many minutes.
+pub const RANDOM_SAMPLES: usize = 100_000;
+
 /// Whether a product grid is walked whole or sampled.
 #[derive(Clone, Copy, PartialEq)]
 pub enum Sampling {
@@ -183,7 +211,7 @@ impl Sampling {
             .map(|&i| samples[i].points.len() as f64)
             .product();
         if total > MAX_WALK {
-            Sampling::Random(MAX_WALK as usize)
+            Sampling::Random(RANDOM_SAMPLES)
         } else {
             Sampling::Whole
         }

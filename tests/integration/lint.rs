@@ -62,6 +62,30 @@ fn the_bundled_controller_lints_with_only_its_explained_warnings() {
     );
 }
 
+/// The extended controller: 10 inputs, expression rules over up to 7 of
+/// them, so the lints sample its product grids instead of walking them (an
+/// exhaustive walk took more than five minutes). Only the terms its comments
+/// say are kept on purpose are reported.
+#[test]
+fn the_extended_controller_lints_with_only_its_explained_warnings() {
+    let (diagnostics, text) = lint_file("rules/bbfm-plus.bbfm", &Options::default());
+    let found: Vec<(&str, &str)> = diagnostics
+        .iter()
+        .map(|d| (d.code, d.message.as_str()))
+        .collect();
+    assert_eq!(
+        found,
+        [
+            ("L008", "term `F` of `d_f_hold` is used by no rule"),
+            ("L008", "term `F` of `d_3_hold` is used by no rule"),
+            ("L008", "term `F` of `d_6_hold` is used by no rule"),
+            ("L008", "term `SHORT` of `stall_s` is used by no rule"),
+            ("L008", "term `NONE` of `follow` is used by no rule"),
+        ],
+        "{text}"
+    );
+}
+
 /// Options that turn on exactly one lint.
 fn only(code: &str) -> Options {
     let mut options = Options::default();
