@@ -19,6 +19,13 @@ fn lint_file(relative_path: &str, options: &Options) -> (Vec<Diagnostic>, String
     (diagnostics, text)
 }
 
+fn codes_and_messages(diagnostics: &[Diagnostic]) -> Vec<(&str, &str)> {
+    diagnostics
+        .iter()
+        .map(|d| (d.code, d.message.as_str()))
+        .collect()
+}
+
 #[test]
 fn the_paper_tables_as_printed_show_every_known_defect_by_rule_number() {
     let (diagnostics, text) =
@@ -48,12 +55,8 @@ fn the_paper_tables_as_printed_show_every_known_defect_by_rule_number() {
 fn the_bundled_controller_lints_with_only_its_explained_warnings() {
     let (diagnostics, text) = lint_file("rules/bbfm.bbfm", &Options::default());
     // rules/bbfm.bbfm explains why e_d keeps NT and ZT although no rule of Table 3 uses them.
-    let found: Vec<(&str, &str)> = diagnostics
-        .iter()
-        .map(|d| (d.code, d.message.as_str()))
-        .collect();
     assert_eq!(
-        found,
+        codes_and_messages(&diagnostics),
         [
             ("L008", "term `NT` of `e_d` is used by no rule"),
             ("L008", "term `ZT` of `e_d` is used by no rule")
@@ -69,12 +72,8 @@ fn the_bundled_controller_lints_with_only_its_explained_warnings() {
 #[test]
 fn the_extended_controller_lints_with_only_its_explained_warnings() {
     let (diagnostics, text) = lint_file("rules/bbfm-plus.bbfm", &Options::default());
-    let found: Vec<(&str, &str)> = diagnostics
-        .iter()
-        .map(|d| (d.code, d.message.as_str()))
-        .collect();
     assert_eq!(
-        found,
+        codes_and_messages(&diagnostics),
         [
             ("L008", "term `F` of `d_f_hold` is used by no rule"),
             ("L008", "term `F` of `d_3_hold` is used by no rule"),
