@@ -84,6 +84,8 @@ pub fn run_recording(
     let mut believed = scenario.start;
     let rho_of = |pose: &Pose| (scenario.goal - pose.position).norm();
     let mut previous_rho = rho_of(&believed);
+    // The controller's memory of its progress, from the pose it believes
+    // (encoders); `best_rho` below is the judge's, on the true pose.
     let mut memory = Memory::default();
     let mut remembered_best_rho = previous_rho;
     let mut command = (0.0, 0.0);
