@@ -6,38 +6,13 @@
 //! controller under `report/` and prints their summaries side by side. The
 //! controllers and the worlds are files: nothing of them is in this code.
 
+use super::bundled::{DEFAULT_CONTROLLERS, DEFAULT_REPORT, bundled_scenarios};
 use super::files::load;
-use super::sim::{load_scenario, run_all, side_by_side, summaries, write_out};
+use super::sim::{load_scenarios, run_all, side_by_side, summaries, write_out};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::Engine;
 use crate::sim::controller::FuzzyController;
-use std::path::{Path, PathBuf};
-
-/// The paper's controller: the default of `bbfm sim`.
-pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
-/// What the default job runs, by name (the report's folder) and rule file.
-pub const DEFAULT_CONTROLLERS: [(&str, &str); 2] = [
-    ("bbfm", DEFAULT_RULES),
-    ("bbfm-plus", "rules/bbfm-plus.bbfm"),
-];
-pub const DEFAULT_SCENARIOS: &str = "scenarios";
-pub const DEFAULT_REPORT: &str = "report";
-
-/// Every `scenarios/*.toml`, sorted.
-pub fn bundled_scenarios() -> Result<Vec<PathBuf>, u8> {
-    let mut paths: Vec<PathBuf> = match std::fs::read_dir(DEFAULT_SCENARIOS) {
-        Ok(entries) => entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-            .collect(),
-        Err(error) => {
-            errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
-            return Err(USAGE);
-        }
-    };
-    paths.sort();
-    Ok(paths)
-}
+use std::path::Path;
 
 /// A bundled rule file, checked and compiled, as the simulator's controller.
 fn controller(rules: &str) -> Result<FuzzyController, u8> {
@@ -67,13 +42,11 @@ pub fn run() -> u8 {
         Ok(paths) => paths,
         Err(code) => return code,
     };
-    let mut scenarios = Vec::new();
-    for path in &paths {
-        match load_scenario(path) {
-            Ok(s) => scenarios.push(s),
-            Err(code) => return code,
-        }
-    }
+    // Every broken scenario is reported, not only the first.
+    let scenarios = match load_scenarios(&paths) {
+        Ok(scenarios) => scenarios,
+        Err(code) => return code,
+    };
     let mut all_summaries = Vec::new();
     let mut total = 0;
     for (name, controller) in &controllers {

@@ -35,6 +35,7 @@ macro_rules! outln {
     }};
 }
 
+mod bundled;
 mod check;
 mod compare;
 mod controllers;

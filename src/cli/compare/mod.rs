@@ -36,7 +36,7 @@ pub fn run(args: &CompareArgs) -> u8 {
         return USAGE;
     }
     let scenario_paths = if args.scenarios.is_empty() {
-        match super::default_job::bundled_scenarios() {
+        match super::bundled::bundled_scenarios() {
             Ok(paths) => paths,
             Err(code) => return code,
         }

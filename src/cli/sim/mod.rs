@@ -26,7 +26,7 @@ pub struct SimArgs {
     pub scenarios: Vec<PathBuf>,
     /// What drives the robot: a rule file, or a name from rules/controllers.toml
     /// (e.g. `bbfm-no-lm`) or a built-in baseline.
-    #[arg(long, default_value = super::default_job::DEFAULT_RULES)]
+    #[arg(long, default_value = super::bundled::DEFAULT_RULES)]
     pub controller: String,
     /// Runs per scenario (default: the scenario's `runs`).
     #[arg(long)]
