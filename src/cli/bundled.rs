@@ -4,7 +4,8 @@
 //! same defaults without importing one another.
 
 use super::USAGE;
-use std::path::PathBuf;
+use super::files::toml_files_in;
+use std::path::{Path, PathBuf};
 
 /// The paper's controller: the default of `bbfm sim`.
 pub const DEFAULT_RULES: &str = "rules/bbfm.bbfm";
@@ -18,16 +19,8 @@ pub const DEFAULT_REPORT: &str = "report";
 
 /// Every `scenarios/*.toml`, sorted.
 pub fn bundled_scenarios() -> Result<Vec<PathBuf>, u8> {
-    let mut paths: Vec<PathBuf> = match std::fs::read_dir(DEFAULT_SCENARIOS) {
-        Ok(entries) => entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-            .collect(),
-        Err(error) => {
-            errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
-            return Err(USAGE);
-        }
-    };
-    paths.sort();
-    Ok(paths)
+    toml_files_in(Path::new(DEFAULT_SCENARIOS)).map_err(|error| {
+        errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
+        USAGE
+    })
 }

@@ -7,7 +7,7 @@ use crate::interchange::profile::Profile;
 use crate::ir::Controller;
 use crate::render::{render, summary};
 use crate::source::{SourceFile, Span};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The largest input file bbfm reads.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
@@ -132,4 +132,15 @@ pub fn format_value(value: f64) -> String {
         "-0" => "0".to_string(),
         other => other.to_string(),
     }
+}
+
+/// Every `*.toml` file directly in `folder`, sorted: the scenarios of a world
+/// folder (`scenarios/`, a generated set).
+pub fn toml_files_in(folder: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut found: Vec<PathBuf> = std::fs::read_dir(folder)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml") && p.is_file())
+        .collect();
+    found.sort();
+    Ok(found)
 }

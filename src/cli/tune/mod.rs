@@ -191,17 +191,13 @@ fn usage(args: &TuneArgs) -> Result<(), String> {
 fn load_folders(folders: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
     let mut paths = Vec::new();
     for folder in folders {
-        let entries = std::fs::read_dir(folder).map_err(|error| {
+        let found = super::files::toml_files_in(folder).map_err(|error| {
             errln!(
                 "error: cannot read the world folder `{}`: {error}",
                 folder.display()
             );
             USAGE
         })?;
-        let mut found: Vec<PathBuf> = entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "toml") && p.is_file())
-            .collect();
         if found.is_empty() {
             errln!(
                 "error: the world folder `{}` has no `*.toml` scenario",
@@ -209,7 +205,6 @@ fn load_folders(folders: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
             );
             return Err(USAGE);
         }
-        found.sort();
         paths.extend(found);
     }
     // A broken world is reported with its diagnostics, as `bbfm sim` does.
