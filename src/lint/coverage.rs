@@ -41,12 +41,7 @@ pub fn walk(
         return;
     }
     loop {
-        for (slot, &input) in inputs.iter().enumerate() {
-            let first = tables.inputs[input].first_term;
-            for (t, m) in samples[input].memberships.iter().enumerate() {
-                memberships[first + t] = m[index[slot]];
-            }
-        }
+        set(&index, &mut memberships);
         visit(&index, &memberships);
         // Odometer increment.
         let mut slot = 0;
