@@ -4,6 +4,9 @@
 //! `render` draws them rustc-style. Which problems exist, and what they say,
 //! is decided in one place: [`Problem`].
 
+use crate::fuzzy::{
+    Combine, Defuzzifier, Hedge, Strategy, TieBreak, Vocabulary, WeightedType, one_of as quoted,
+};
 use crate::source::Span;
 use serde::Serialize;
 
@@ -147,13 +150,15 @@ pub enum Problem {
     /// A statement of one strategy in a fusion of another (`tiebreak` in a blend).
     NotInStrategy {
         statement: &'static str,
-        strategy: &'static str,
+        strategy: Strategy,
     },
     UnknownCombine {
         name: String,
     },
     UnknownDefuzzifier {
         name: String,
+        /// Whether the weighted defuzzifiers are accepted here (an aggregate fusion).
+        weighted: bool,
     },
     /// Named fusions but no unnamed (default) one.
     MissingDefaultFusion,
@@ -371,21 +376,6 @@ pub enum Problem {
         found: usize,
     },
 }
-
-/// The combine modes of a blend fusion.
-pub const COMBINE_MODES: &[&str] = &["sets", "values"];
-
-/// The defuzzifiers of a blend fusion.
-pub const DEFUZZIFIERS: &[&str] = &[
-    "centroid",
-    "bisector",
-    "mean_of_maximum",
-    "smallest_of_maximum",
-    "largest_of_maximum",
-];
-
-/// The tie-break names the language accepts.
-pub const TIEBREAKS: &[&str] = &["largest", "smallest", "smallest_magnitude", "middle"];
 
 /// The maximum number of points of an output grid.
 pub const MAX_GRID_POINTS: usize = 1_000_000;
@@ -627,12 +617,14 @@ impl Problem {
             UnsupportedConclusionHedge { hedge } => (
                 format!("`{hedge}` cannot qualify a conclusion"),
                 "not a conclusion hedge".into(),
-                Some("a conclusion takes `very`, `somewhat`, `extremely` or `seldom`".into()),
+                Some(format!("a conclusion takes {}", quoted(Hedge::bbfm_names()))),
             ),
             UnknownWeightedType { name } => (
                 format!("unknown weighted type `{name}`"),
                 "not a type".into(),
-                Some("write `automatic`, `takagi_sugeno` or `tsukamoto`".into()),
+                Some(did_you_mean(name, WeightedType::bbfm_names()).unwrap_or_else(|| {
+                    format!("write {}", quoted(WeightedType::bbfm_names()))
+                })),
             ),
             UnknownLock { name } => (
                 format!("unknown lock `{name}`"),
@@ -662,24 +654,21 @@ impl Problem {
             UnknownStrategy { name } => (
                 format!("unknown fusion strategy `{name}`"),
                 "not a fusion strategy".into(),
-                Some(
-                    match crate::suggest::closest(name, ["lexicographic", "blend"]) {
-                        Some(near) => format!("did you mean `{near}`?"),
-                        None => "the strategies are `lexicographic` (eqs. 14-17 of the paper) and `blend` (context-dependent blending, Figure 4)".into(),
-                    },
-                ),
+                Some(match crate::suggest::closest(name, Strategy::bbfm_names()) {
+                    Some(near) => format!("did you mean `{near}`?"),
+                    None => format!(
+                        "the strategies are {}",
+                        one_of_described(Strategy::all().map(|s| (s.name(), s.summary())))
+                    ),
+                }),
             ),
             UnknownTiebreak { name } => (
                 format!("unknown tie-break `{name}`"),
                 "not a tie-break".into(),
                 Some(
-                    match crate::suggest::closest(name, TIEBREAKS.iter().copied()) {
-                        Some(near) => format!("did you mean `{near}`?"),
-                        None => format!(
-                            "the tie-breaks are {}",
-                            list(&TIEBREAKS.iter().map(|t| t.to_string()).collect::<Vec<_>>())
-                        ),
-                    },
+                    did_you_mean(name, TieBreak::bbfm_names()).unwrap_or_else(|| {
+                        format!("the tie-breaks are {}", listed(TieBreak::bbfm_names()))
+                    }),
                 ),
             ),
             MissingTiebreak { output } => (
@@ -703,35 +692,31 @@ impl Problem {
             } => (
                 format!("`{statement}` does not belong in a `{strategy}` fusion"),
                 format!("not a setting of `{strategy}`"),
-                Some(match *strategy {
-                    "blend" => "a blend fusion takes `context`, `combine` and `defuzzify`".into(),
-                    "aggregate" => "an aggregate fusion takes, per output, `aggregation`, `defuzzify`, `weighted`, `activation`, `tolerance`, `default` and `lock`".into(),
-                    _ => "a lexicographic fusion takes `priority`, `tolerance` and `tiebreak`"
-                        .into(),
-                }),
+                Some(format!("a {strategy} fusion takes {}", strategy.settings())),
             ),
             UnknownCombine { name } => (
                 format!("unknown combine mode `{name}`"),
                 "not a combine mode".into(),
                 Some(
-                    match crate::suggest::closest(name, COMBINE_MODES.iter().copied()) {
+                    match crate::suggest::closest(name, Combine::bbfm_names()) {
                         Some(near) => format!("did you mean `{near}`?"),
-                        None => "`sets` (combine, then defuzzify) or `values` (defuzzify, then combine)".into(),
+                        None => one_of_described(Combine::all().map(|c| (c.name(), c.summary()))),
                     },
                 ),
             ),
-            UnknownDefuzzifier { name } => (
+            UnknownDefuzzifier { name, weighted } => (
                 format!("unknown defuzzifier `{name}`"),
                 "not a defuzzifier".into(),
-                Some(
-                    match crate::suggest::closest(name, DEFUZZIFIERS.iter().copied()) {
-                        Some(near) => format!("did you mean `{near}`?"),
-                        None => format!(
-                            "the defuzzifiers are {}",
-                            list(&DEFUZZIFIERS.iter().map(|t| t.to_string()).collect::<Vec<_>>())
-                        ),
-                    },
-                ),
+                Some({
+                    let known: Vec<&str> = Defuzzifier::all()
+                        .filter(|d| *weighted || !d.is_weighted())
+                        .map(Defuzzifier::name)
+                        .collect();
+                    let known = known.into_iter();
+                    did_you_mean(name, known.clone()).unwrap_or_else(|| {
+                        format!("the defuzzifiers are {}", listed(known))
+                    })
+                }),
             ),
             MissingDefaultFusion => (
                 "the file has named fusions but no default `fusion` block".into(),
@@ -1111,4 +1096,20 @@ pub fn sort(diagnostics: &mut Vec<Diagnostic>) {
 /// Whether any of these is an error.
 pub fn has_errors(diagnostics: &[Diagnostic]) -> bool {
     diagnostics.iter().any(Diagnostic::is_error)
+}
+
+/// "did you mean `x`?" for the name of `known` nearest to `name`, if any is near.
+fn did_you_mean<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Option<String> {
+    crate::suggest::closest(name, known).map(|near| format!("did you mean `{near}`?"))
+}
+
+/// `` `a`, `b`, `c` ``: every known name.
+fn listed<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    list(&names.map(str::to_string).collect::<Vec<_>>())
+}
+
+/// `` `a` (what a is), `b` (...) or `c` (...) `` for a help line.
+fn one_of_described<'a>(names: impl Iterator<Item = (&'a str, &'a str)>) -> String {
+    let described: Vec<String> = names.map(|(n, what)| format!("`{n}` ({what})")).collect();
+    one_of(&described)
 }

@@ -14,6 +14,7 @@ pub mod diagnostic;
 pub mod engine;
 pub mod export;
 pub mod frontend;
+pub mod fuzzy;
 pub mod interchange;
 pub mod ir;
 pub mod lint;

@@ -5,10 +5,12 @@
 //! against (and, later, any fast path). It shares only the definitions of the
 //! shapes and of the output grids with the engine.
 
-use crate::ir::{
-    AggregateOutput, Antecedent, Combine, Controller, Defuzzifier, Fusion, HedgedConclusion,
-    MAXIMUM_TOLERANCE, Operators, TieBreak, Variable, WeightedType, fuzzylite_defuzzify_within,
+use crate::fuzzy::{
+    Combine, Defuzzifier, MAXIMUM_TOLERANCE, TieBreak, WeightedType, fuzzylite_defuzzify_within,
     fuzzylite_degree, weighted_defuzzify,
+};
+use crate::ir::{
+    AggregateOutput, Antecedent, Controller, Fusion, HedgedConclusion, Operators, Variable,
 };
 
 /// The decision for `inputs` (in input order), or the name of a NaN input.

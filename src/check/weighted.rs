@@ -4,7 +4,8 @@
 //! must be inferable, and a Tsukamoto output's terms monotonic.
 
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::ir::{Controller, Fusion, Variable, WeightedType};
+use crate::fuzzy::{Vocabulary, WeightedType};
+use crate::ir::{Controller, Fusion, Variable};
 use crate::membership::Shape;
 
 pub fn check(controller: &Controller, diagnostics: &mut Vec<Diagnostic>) {

@@ -4,8 +4,8 @@
 use super::files::{format_value, load_with, parse_profile, read_source, report};
 use super::table_input::Layout;
 use super::{INPUT_ERRORS, OK, USAGE};
-use crate::compile::Combine;
 use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
+use crate::fuzzy::{Combine, Vocabulary};
 use crate::interchange::profile::Profile;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

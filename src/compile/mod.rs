@@ -6,15 +6,12 @@
 //! pass over the grid per term, with the max of its rules' strengths. The
 //! result serialises (`bbfm tables`) under a format version.
 
-use crate::ir::{self, Antecedent, Consequent, Controller, Fusion, WeightedType};
+use crate::fuzzy::{Combine, Defuzzifier, Hedge, TieBreak, WeightedType};
+use crate::ir::{self, Antecedent, Consequent, Controller, Fusion};
 use crate::membership::Shape;
 use serde::Serialize;
 
-pub use crate::ir::{
-    AggregateOutput, Combine, Defuzzifier, Hedge, MAXIMUM_TOLERANCE, Operators, SNorm, TNorm,
-    TieBreak, WeightedType as Weighted, fuzzylite_defuzzify, fuzzylite_defuzzify_within,
-    fuzzylite_degree, weighted_defuzzify,
-};
+pub use crate::ir::{AggregateOutput, Operators};
 
 /// Bumped whenever the serialised tables change incompatibly.
 pub const TABLES_VERSION: u32 = 2;
@@ -297,11 +294,11 @@ fn resolve_weighted(controller: &Controller, outputs: &[AggregateOutput]) -> Vec
         .enumerate()
         .map(|(o, setting)| {
             let mut setting = *setting;
-            if setting.defuzzifier.is_weighted() && setting.weighted == Weighted::Automatic {
+            if setting.defuzzifier.is_weighted() && setting.weighted == WeightedType::Automatic {
                 let concluded = controller.concluded_terms(o);
                 let terms = &controller.outputs[o].terms;
                 setting.weighted = WeightedType::infer(concluded.iter().map(|&t| &terms[t].shape))
-                    .unwrap_or(Weighted::Automatic);
+                    .unwrap_or(WeightedType::Automatic);
             }
             setting
         })

@@ -6,10 +6,9 @@
 //! No allocation per decision.
 
 use super::Engine;
-use crate::compile::{
-    AggregateOutput, Tables, Weighted, fuzzylite_defuzzify_within, fuzzylite_degree,
-    weighted_defuzzify,
-};
+use crate::compile::{AggregateOutput, Tables};
+use crate::fuzzy::WeightedType;
+use crate::fuzzy::{fuzzylite_defuzzify_within, fuzzylite_degree, weighted_defuzzify};
 
 impl Engine {
     /// Every output's value for the strengths of the last `fire`.
@@ -122,7 +121,7 @@ impl Engine {
                 let w = degrees[t];
                 let shape = &table.shapes[t];
                 let z = match setting.weighted {
-                    Weighted::Tsukamoto => shape.tsukamoto(w).unwrap_or(f64::NAN),
+                    WeightedType::Tsukamoto => shape.tsukamoto(w).unwrap_or(f64::NAN),
                     _ => shape
                         .linear_value(inputs)
                         .unwrap_or_else(|| shape.membership(w)),

@@ -8,7 +8,8 @@
 //! then picks one value.
 
 use super::trace::{Stage, StageOutcome};
-use crate::compile::{Output, TieBreak};
+use crate::compile::Output;
+use crate::fuzzy::TieBreak;
 
 /// The selected value, and a bit per stage (bit k: the k-th behaviour in
 /// priority order) that is set when that behaviour narrowed the set.

@@ -14,7 +14,8 @@
 
 use super::ranges::IndexRanges;
 use super::unimodal::UnimodalTerm;
-use crate::compile::{Output, Tables, TermGroup, TieBreak};
+use crate::compile::{Output, Tables, TermGroup};
+use crate::fuzzy::TieBreak;
 
 /// What the fast path keeps for one output.
 #[derive(Debug, Clone)]

@@ -42,7 +42,7 @@ pub struct RuleTrace {
 pub struct OutputTrace {
     pub name: String,
     pub value: f64,
-    pub tiebreak: crate::compile::TieBreak,
+    pub tiebreak: crate::fuzzy::TieBreak,
     /// The lexicographic stages (empty under a blend).
     pub stages: Vec<Stage>,
     /// The blend, when the fusion is one.
@@ -53,8 +53,8 @@ pub struct OutputTrace {
 /// How a blend fusion decided one output.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BlendTrace {
-    pub combine: crate::compile::Combine,
-    pub defuzzifier: crate::compile::Defuzzifier,
+    pub combine: crate::fuzzy::Combine,
+    pub defuzzifier: crate::fuzzy::Defuzzifier,
     /// One per behaviour taking part, in `Tables::priority` order.
     pub shares: Vec<BlendShare>,
     /// `combine sets`: the combined set max_b min(w_b, mu_b) over the grid.

@@ -15,7 +15,8 @@
 use super::c_conditions::{contexts, rule_strengths};
 use super::c_literal::{comment_text, is_identifier};
 use super::c_tables::ArrayWriter;
-use crate::compile::{Combine, Condition, Defuzzifier, MAXIMUM_TOLERANCE, Node, Tables, TieBreak};
+use crate::compile::{Condition, Node, Tables};
+use crate::fuzzy::{Combine, Defuzzifier, MAXIMUM_TOLERANCE, TieBreak, Vocabulary};
 use crate::membership::Shape;
 use std::fmt::Write as _;
 

@@ -6,8 +6,9 @@
 //! What the language cannot say is refused by name: names that are not
 //! identifiers, non-finite numbers, a hedge over more than one test.
 
+use crate::fuzzy::{Hedge, Vocabulary};
 use crate::ir::{
-    AggregateOutput, Antecedent, Behaviour, Controller, DEFAULT_MIDPOINTS, Fusion, Hedge, LintName,
+    AggregateOutput, Antecedent, Behaviour, Controller, DEFAULT_MIDPOINTS, Fusion, LintName,
     Operators, Rule, Term, Variable,
 };
 use std::fmt::Write;
@@ -506,11 +507,7 @@ impl Writer<'_> {
                         setting.defuzzifier.name()
                     );
                     if !setting.weighted.is_automatic() {
-                        let _ = writeln!(
-                            self.out,
-                            "  weighted {name} {}",
-                            setting.weighted.language_name()
-                        );
+                        let _ = writeln!(self.out, "  weighted {name} {}", setting.weighted.name());
                     }
                     if let Some(threshold) = setting.activation_threshold {
                         let threshold = self.number("an activation threshold", threshold);

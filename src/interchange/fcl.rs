@@ -94,9 +94,9 @@ mod shape;
 pub use exporter::export;
 
 use crate::diagnostic::{Diagnostic, Problem};
+use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 use crate::ir::{
-    AggregateOutput, Behaviour, Controller, Defuzzifier, Fusion, IR_VERSION, Operators, Rule,
-    SNorm, TNorm, Term, Variable,
+    AggregateOutput, Behaviour, Controller, Fusion, IR_VERSION, Operators, Rule, Term, Variable,
 };
 use crate::source::Span;
 use lex::{Kind, Statement, Token};
@@ -550,7 +550,7 @@ impl<'a> Importer<'a> {
         if word.is("NONE") {
             return None;
         }
-        let s = names::snorm(word.text);
+        let s = SNorm::from_fcl_name(word.text);
         if s.is_none() {
             self.unsupported(format!("the accumulation `{}`", word.text), word.span);
         }
@@ -632,9 +632,9 @@ impl<'a> Importer<'a> {
         }
         let block = self.blocks.last_mut().expect("a rule block");
         let known = if head.is("OR") {
-            names::snorm(word.text).map(|s| block.disjunction = Some(s))
+            SNorm::from_fcl_name(word.text).map(|s| block.disjunction = Some(s))
         } else {
-            names::tnorm(word.text).map(|t| match is_and {
+            TNorm::from_fcl_name(word.text).map(|t| match is_and {
                 true => block.conjunction = Some(t),
                 false => block.implication = Some(t),
             })
@@ -725,11 +725,11 @@ impl<'a> Importer<'a> {
         let operators = Operators {
             conjunction: block
                 .conjunction
-                .or(block.disjunction.and_then(names::dual_of_snorm))
+                .or(block.disjunction.and_then(SNorm::dual))
                 .unwrap_or_default(),
             disjunction: block
                 .disjunction
-                .or(block.conjunction.map(names::dual_of_tnorm))
+                .or(block.conjunction.map(TNorm::dual))
                 .unwrap_or_default(),
             implication: block.implication.unwrap_or_default(),
             aggregation: SNorm::default(),

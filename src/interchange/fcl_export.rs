@@ -11,12 +11,12 @@
 //! bbfm's singleton shape, a sampled output not at 1000 midpoints (FCL has
 //! no resolution; bbfm and pyfuzzylite read 1000), names FCL cannot write.
 
-use crate::ir::{Antecedent, Controller, Fusion, Term, Variable, WeightedType};
+use crate::fuzzy::{Vocabulary, WeightedType};
+use crate::ir::{Antecedent, Controller, Fusion, Term, Variable};
 use crate::membership::Shape;
 use std::fmt::Write;
 
 use super::DEFAULT_RESOLUTION;
-use super::names::{method_name, snorm_name, tnorm_name};
 
 /// The FCL text of `controller`, or one message per construct FCL cannot express.
 pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
@@ -91,7 +91,7 @@ pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
             if weighted && !setting.weighted.is_automatic() && inferred != Ok(setting.weighted) {
                 errors.push(format!(
                     "{place}: the weighted type `{}` (FCL cannot name it, and the terms do not imply it)",
-                    setting.weighted.name()
+                    setting.weighted.fuzzylite_name()
                 ));
             }
             if setting.activation_threshold.is_some() || setting.tolerance != 0.0 {
@@ -99,8 +99,8 @@ pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
                     "{place}: fuzzylite C++'s conventions (FCL does not carry them: use `--profile fuzzylite`)"
                 ));
             }
-            let _ = writeln!(fcl, "  METHOD : {};", method_name(setting.defuzzifier));
-            let _ = writeln!(fcl, "  ACCU : {};", snorm_name(setting.aggregation));
+            let _ = writeln!(fcl, "  METHOD : {};", setting.defuzzifier.fcl_name());
+            let _ = writeln!(fcl, "  ACCU : {};", setting.aggregation.fcl_name());
             if let Some(default) = setting.default {
                 let _ = writeln!(fcl, "  DEFAULT := {};", number(default));
             }
@@ -130,9 +130,9 @@ pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
         }
         let operators = behaviour.operators;
         let _ = writeln!(fcl, "RULEBLOCK {}", behaviour.name);
-        let _ = writeln!(fcl, "  AND : {};", tnorm_name(operators.conjunction));
-        let _ = writeln!(fcl, "  OR : {};", snorm_name(operators.disjunction));
-        let _ = writeln!(fcl, "  ACT : {};", tnorm_name(operators.implication));
+        let _ = writeln!(fcl, "  AND : {};", operators.conjunction.fcl_name());
+        let _ = writeln!(fcl, "  OR : {};", operators.disjunction.fcl_name());
+        let _ = writeln!(fcl, "  ACT : {};", operators.implication.fcl_name());
         for (number_in_block, rule) in behaviour.rules.iter().enumerate() {
             let rule_place = format!("{place}, rule {}", rule.label);
             let condition = condition(&rule.antecedent, controller, false)

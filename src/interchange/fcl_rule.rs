@@ -15,7 +15,8 @@
 
 use super::lex::{Kind, Token};
 use crate::diagnostic::{Diagnostic, Problem, Severity};
-use crate::ir::{Antecedent, Consequent, Hedge, Variable};
+use crate::fuzzy::{Hedge, Vocabulary};
+use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
 /// A parsed rule, and a warning if its `AND`/`OR` mix reads differently elsewhere.
@@ -90,14 +91,11 @@ fn hedge(token: &Token) -> Option<Option<Hedge>> {
     if token.kind != Kind::Word {
         return None;
     }
-    Some(match token.text.to_ascii_lowercase().as_str() {
-        "not" => None,
-        "very" => Some(Hedge::Very),
-        "somewhat" => Some(Hedge::Somewhat),
-        "extremely" => Some(Hedge::Extremely),
-        "seldom" => Some(Hedge::Seldom),
-        _ => return None,
-    })
+    let word = token.text.to_ascii_lowercase();
+    if word == "not" {
+        return Some(None);
+    }
+    Hedge::from_name(&word).map(Some)
 }
 
 /// Deeper brackets than this are refused rather than risking the stack.

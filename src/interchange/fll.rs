@@ -13,9 +13,10 @@
 use super::fll_rule::{self, Names};
 use super::fll_shape::{self, TermError};
 use crate::diagnostic::{Diagnostic, Problem};
+use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary, WeightedType};
 use crate::ir::{
-    AggregateOutput, Behaviour, Controller, Defuzzifier, Fusion, HedgedConclusion, IR_VERSION,
-    Operators, Rule, SNorm, TNorm, Term, Variable, WeightedType,
+    AggregateOutput, Behaviour, Controller, Fusion, HedgedConclusion, IR_VERSION, Operators, Rule,
+    Term, Variable,
 };
 use crate::source::Span;
 

@@ -11,9 +11,8 @@
 //! conditions FLL has no words for, names FLL cannot spell. Rule labels and
 //! lint settings are not part of a fuzzylite engine and are not written.
 
-use crate::ir::{
-    AggregateOutput, Antecedent, Behaviour, Controller, Defuzzifier, Fusion, Rule, SNorm, Variable,
-};
+use crate::fuzzy::{Defuzzifier, Hedge, SNorm, Vocabulary};
+use crate::ir::{AggregateOutput, Antecedent, Behaviour, Controller, Fusion, Rule, Variable};
 use crate::membership::Shape;
 use std::fmt::Write;
 
@@ -131,7 +130,7 @@ impl Writer {
             && name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.');
-        if !valid || KEYWORDS.contains(&name) {
+        if !valid || is_keyword(name) {
             self.cannot(format!(
                 "the {what} name `{name}` (FLL names are letters, digits, `_` and `.`, and no rule keyword)"
             ));
@@ -178,7 +177,7 @@ impl Writer {
             self.line(&format!(
                 "  defuzzifier: {} {}",
                 defuzzifier(setting.defuzzifier),
-                setting.weighted.name()
+                setting.weighted.fuzzylite_name()
             ));
         } else if setting.resolution.is_none() && resolution == crate::ir::DEFAULT_MIDPOINTS {
             // fuzzylite's default, as the file left it.
@@ -265,21 +264,13 @@ impl Writer {
     }
 }
 
-/// Words the FLL rule parser reads as keywords, so no name may be one.
-const KEYWORDS: &[&str] = &[
-    "if",
-    "then",
-    "and",
-    "or",
-    "is",
-    "with",
-    "not",
-    "any",
-    "very",
-    "somewhat",
-    "extremely",
-    "seldom",
-];
+/// Words the FLL rule parser reads as keywords, so no name may be one (the
+/// hedges come from the vocabulary).
+const KEYWORDS: &[&str] = &["if", "then", "and", "or", "is", "with", "not", "any"];
+
+fn is_keyword(name: &str) -> bool {
+    KEYWORDS.contains(&name) || Hedge::from_name(name).is_some()
+}
 
 /// `{}` of an f64 reads back to the same bits (NaN as `nan`, fuzzylite's spelling).
 fn number(x: f64) -> String {

@@ -8,7 +8,8 @@
 #![allow(clippy::result_large_err)]
 
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::ir::{Antecedent, Consequent, Hedge, Variable};
+use crate::fuzzy::{Hedge, Vocabulary};
+use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
 /// A word of the rule with its place in the file.
@@ -110,14 +111,10 @@ fn syntax(expected: &str, token: Token) -> Diagnostic {
 }
 
 fn hedge(word: &str) -> Option<Option<Hedge>> {
-    Some(match word {
-        "not" => None,
-        "very" => Some(Hedge::Very),
-        "somewhat" => Some(Hedge::Somewhat),
-        "extremely" => Some(Hedge::Extremely),
-        "seldom" => Some(Hedge::Seldom),
-        _ => return None,
-    })
+    if word == "not" {
+        return Some(None);
+    }
+    Hedge::from_name(word).map(Some)
 }
 
 /// The variable a proposition of a condition names.

@@ -182,17 +182,17 @@ mod tests {
         assert!((decide(&mut pyfuzzylite, 0.5) - 0.75).abs() < 1e-12);
         // 5e-7 below the maximum is maximal within macheps, not exactly.
         let grid = [0.25, 0.75];
-        let within = crate::ir::fuzzylite_defuzzify_within(
+        let within = crate::fuzzy::fuzzylite_defuzzify_within(
             &grid,
             &[1.0 - 5e-7, 1.0],
-            crate::ir::Defuzzifier::MeanOfMaximum,
+            crate::fuzzy::Defuzzifier::MeanOfMaximum,
             FUZZYLITE_MACHEPS,
         );
         assert_eq!(within, 0.5);
-        let exact = crate::ir::fuzzylite_defuzzify(
+        let exact = crate::fuzzy::fuzzylite_defuzzify(
             &grid,
             &[1.0 - 5e-7, 1.0],
-            crate::ir::Defuzzifier::MeanOfMaximum,
+            crate::fuzzy::Defuzzifier::MeanOfMaximum,
         );
         assert_eq!(exact, 0.75);
     }

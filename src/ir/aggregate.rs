@@ -2,7 +2,7 @@
 //! behaviour (rule block) adds `implication(strength, term)` to its output's
 //! set with the output's aggregation s-norm, starting from 0; the set is
 //! sampled at the output's grid (fuzzylite's midpoints) and defuzzified with
-//! fuzzylite's formulas (`fuzzylite/defuzzifier.py`). When nothing fires the
+//! fuzzylite's formulas (`fuzzy::fuzzylite_defuzzify`). When nothing fires the
 //! value is NaN, then the previous value (`lock_previous`), then `default`;
 //! `lock_range` clamps the result to the universe.
 //!
@@ -17,8 +17,7 @@
 //! `fuzzylite/defuzzifier.py`). The same degree is what a rule's condition
 //! `OUTPUT is TERM` reads: the degree so far, from the rules before it.
 
-use super::{Defuzzifier, Hedge, SNorm};
-use crate::membership::Shape;
+use crate::fuzzy::{Defuzzifier, Hedge, SNorm, WeightedType};
 use serde::{Deserialize, Serialize};
 
 /// `then OUTPUT is HEDGE TERM` in an imported rule: the hedge applies to
@@ -32,85 +31,6 @@ pub struct HedgedConclusion {
     pub rule: usize,
     pub consequent: usize,
     pub hedge: Hedge,
-}
-
-/// How a weighted defuzzifier evaluates its terms (fuzzylite's
-/// `WeightedDefuzzifier.Type`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WeightedType {
-    /// Inferred from the terms the rules conclude on (`infer_type`).
-    #[default]
-    Automatic,
-    /// `z = mu(w)`: a Constant's or Linear's value, another shape at x = w.
-    TakagiSugeno,
-    /// `z = tsukamoto(w)`, the x where the monotonic term reaches w.
-    Tsukamoto,
-}
-
-impl WeightedType {
-    pub fn is_automatic(&self) -> bool {
-        *self == WeightedType::Automatic
-    }
-
-    /// The kind of one concluded term as pyfuzzylite's `infer_type` sees it:
-    /// Constant and Linear are Takagi-Sugeno, monotonic shapes Tsukamoto,
-    /// the rest Automatic (evaluated as `mu(w)`).
-    pub fn of(shape: &Shape) -> WeightedType {
-        match shape {
-            Shape::Constant { .. } | Shape::Linear { .. } => WeightedType::TakagiSugeno,
-            shape if shape.is_monotonic() => WeightedType::Tsukamoto,
-            _ => WeightedType::Automatic,
-        }
-    }
-
-    /// The type an Automatic output takes from its concluded terms: the one
-    /// kind they share; `Err` with two differing kinds when they mix
-    /// (pyfuzzylite raises a TypeError); Automatic for none.
-    pub fn infer<'a>(
-        shapes: impl IntoIterator<Item = &'a Shape>,
-    ) -> Result<WeightedType, (WeightedType, WeightedType)> {
-        let mut found = None;
-        for shape in shapes {
-            let kind = WeightedType::of(shape);
-            match found {
-                None => found = Some(kind),
-                Some(first) if first != kind => return Err((first, kind)),
-                Some(_) => {}
-            }
-        }
-        Ok(found.unwrap_or(WeightedType::Automatic))
-    }
-
-    pub const ALL: [WeightedType; 3] = [
-        WeightedType::Automatic,
-        WeightedType::TakagiSugeno,
-        WeightedType::Tsukamoto,
-    ];
-
-    /// The name the rule language uses (`takagi_sugeno`).
-    pub fn language_name(self) -> &'static str {
-        match self {
-            WeightedType::Automatic => "automatic",
-            WeightedType::TakagiSugeno => "takagi_sugeno",
-            WeightedType::Tsukamoto => "tsukamoto",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<WeightedType> {
-        WeightedType::ALL
-            .into_iter()
-            .find(|w| w.language_name() == name)
-    }
-
-    /// fuzzylite's name (`TakagiSugeno`).
-    pub fn name(self) -> &'static str {
-        match self {
-            WeightedType::Automatic => "Automatic",
-            WeightedType::TakagiSugeno => "TakagiSugeno",
-            WeightedType::Tsukamoto => "Tsukamoto",
-        }
-    }
 }
 
 /// How one output of an aggregate fusion is aggregated and defuzzified.
@@ -159,123 +79,5 @@ impl AggregateOutput {
             // isGt(d, 0) is d > 0 and not |d - 0| < t.
             Some(t) => degree > 0.0 && degree >= t,
         }
-    }
-}
-
-/// A weighted defuzzifier's value from the concluded terms' degrees and
-/// values `(w_i, z_i)`, NaN for none (pyfuzzylite's `weighted_sum` starts
-/// at NaN without terms). `method` must be weighted.
-pub fn weighted_defuzzify(method: Defuzzifier, terms: impl Iterator<Item = (f64, f64)>) -> f64 {
-    let (mut sum, mut weights, mut any) = (0.0, 0.0, false);
-    for (w, z) in terms {
-        sum += w * z;
-        weights += w;
-        any = true;
-    }
-    if !any {
-        return f64::NAN;
-    }
-    let average = sum / weights;
-    match method {
-        // Times the weights again so that zero weights give NaN, not 0.
-        Defuzzifier::WeightedSum => average * weights,
-        _ => average,
-    }
-}
-
-/// fuzzylite's degree setter (`Activated.degree`): NaN and -inf are 0, +inf is 1.
-pub fn fuzzylite_degree(degree: f64) -> f64 {
-    if degree.is_nan() || degree == f64::NEG_INFINITY {
-        0.0
-    } else if degree == f64::INFINITY {
-        1.0
-    } else {
-        degree
-    }
-}
-
-/// fuzzylite's defuzzification of the set `mu` sampled at `grid` (NaN when
-/// the set is empty), with its exact comparisons: a maximiser is a point
-/// equal to the maximum and above 0; the bisector is the mean of the points
-/// whose normalised cumulative area is nearest to one half.
-pub fn fuzzylite_defuzzify(grid: &[f64], mu: &[f64], method: Defuzzifier) -> f64 {
-    fuzzylite_defuzzify_within(grid, mu, method, 0.0)
-}
-
-/// `fuzzylite_defuzzify` where memberships within `tolerance` of the
-/// maximum count as maximal (fuzzylite C++'s `Op::isEq`).
-pub fn fuzzylite_defuzzify_within(
-    grid: &[f64],
-    mu: &[f64],
-    method: Defuzzifier,
-    tolerance: f64,
-) -> f64 {
-    match method {
-        // No set to defuzzify: the engine and the evaluator take the weighted path.
-        Defuzzifier::WeightedAverage | Defuzzifier::WeightedSum => f64::NAN,
-        Defuzzifier::Centroid => {
-            let moment: f64 = grid.iter().zip(mu).map(|(x, y)| x * y).sum();
-            moment / mu.iter().sum::<f64>()
-        }
-        Defuzzifier::Bisector => {
-            let total: f64 = mu.iter().sum();
-            let mut cumulative = 0.0;
-            let distance: Vec<f64> = mu
-                .iter()
-                .map(|y| {
-                    cumulative += y;
-                    (cumulative / total - 0.5).abs()
-                })
-                .collect();
-            let nearest = distance.iter().cloned().fold(f64::INFINITY, f64::min);
-            mean(grid.iter().zip(&distance).filter(|(_, d)| **d == nearest))
-        }
-        Defuzzifier::MeanOfMaximum
-        | Defuzzifier::SmallestOfMaximum
-        | Defuzzifier::LargestOfMaximum => {
-            let height = mu.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            let maximal = grid
-                .iter()
-                .zip(mu)
-                .filter(|(_, y)| **y > 0.0 && (**y == height || (height - **y).abs() < tolerance));
-            match method {
-                Defuzzifier::MeanOfMaximum => mean(maximal),
-                Defuzzifier::SmallestOfMaximum => {
-                    maximal.map(|(x, _)| *x).next().unwrap_or(f64::NAN)
-                }
-                _ => maximal.map(|(x, _)| *x).next_back().unwrap_or(f64::NAN),
-            }
-        }
-    }
-}
-
-/// The mean of the points' x, NaN for none.
-fn mean<'a, T: 'a>(points: impl Iterator<Item = (&'a f64, T)>) -> f64 {
-    let (mut sum, mut count) = (0.0, 0usize);
-    for (x, _) in points {
-        sum += x;
-        count += 1;
-    }
-    sum / count as f64
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn an_empty_set_defuzzifies_to_nan() {
-        let grid = [0.25, 0.75];
-        for method in Defuzzifier::ALL {
-            assert!(fuzzylite_defuzzify(&grid, &[0.0, 0.0], method).is_nan());
-        }
-        assert_eq!(
-            fuzzylite_defuzzify(&grid, &[1.0, 1.0], Defuzzifier::Centroid),
-            0.5
-        );
-        assert_eq!(
-            fuzzylite_defuzzify(&grid, &[0.5, 1.0], Defuzzifier::LargestOfMaximum),
-            0.75
-        );
     }
 }

@@ -7,6 +7,7 @@
 
 use super::*;
 use crate::diagnostic::{Diagnostic, Problem};
+use crate::fuzzy::{Strategy, Vocabulary, WeightedType};
 use crate::membership::ShapeError;
 use crate::syntax::ast;
 use std::collections::{HashMap, HashSet};
@@ -1077,11 +1078,11 @@ impl Lowering {
         inputs: &[Variable],
         outputs: &[Variable],
     ) -> Fusion {
-        match fusion.strategy.text.as_str() {
-            "lexicographic" => self.lexicographic(fusion, behaviours, outputs, true),
-            "blend" => self.blend(fusion, behaviours, inputs, outputs),
-            "aggregate" => self.aggregate(fusion, behaviours, outputs),
-            _ => {
+        match Strategy::from_name(&fusion.strategy.text) {
+            Some(Strategy::Lexicographic) => self.lexicographic(fusion, behaviours, outputs, true),
+            Some(Strategy::Blend) => self.blend(fusion, behaviours, inputs, outputs),
+            Some(Strategy::Aggregate) => self.aggregate(fusion, behaviours, outputs),
+            None => {
                 self.error(
                     Problem::UnknownStrategy {
                         name: fusion.strategy.text.clone(),
@@ -1089,7 +1090,8 @@ impl Lowering {
                     .at(fusion.strategy.span),
                 );
                 // Lowered as lexicographic so that its names are still checked;
-                // statements of the other strategy are not reported on top.
+                // nothing a strategy would require or refuse is reported on top
+                // (one error, no cascade).
                 self.lexicographic(fusion, behaviours, outputs, false)
             }
         }
@@ -1099,7 +1101,7 @@ impl Lowering {
     fn not_in_strategy(
         &mut self,
         statement: &ast::FusionStatement,
-        strategy: &'static str,
+        strategy: Strategy,
         report: bool,
     ) {
         if report {
@@ -1149,7 +1151,7 @@ impl Lowering {
                         self.error(
                             Problem::NotInStrategy {
                                 statement: "tolerance OUTPUT",
-                                strategy: "lexicographic",
+                                strategy: Strategy::Lexicographic,
                             }
                             .at(*span),
                         );
@@ -1185,17 +1187,17 @@ impl Lowering {
                         ),
                     }
                 }
-                other => self.not_in_strategy(other, "lexicographic", known_strategy),
+                other => self.not_in_strategy(other, Strategy::Lexicographic, known_strategy),
             }
         }
         let priority = priority.unwrap_or_else(|| {
-            if !behaviours.is_empty() {
+            if known_strategy && !behaviours.is_empty() {
                 self.error(Problem::MissingPriority.at(fusion.strategy.span));
             }
             (0..behaviours.len()).collect()
         });
         for (index, output) in outputs.iter().enumerate() {
-            if !tiebreak_seen[index] {
+            if known_strategy && !tiebreak_seen[index] {
                 self.error(
                     Problem::MissingTiebreak {
                         output: output.name.clone(),
@@ -1287,17 +1289,21 @@ impl Lowering {
                     if !self.first_setting(&mut defuzzify_seen[index], "defuzzify", *span) {
                         continue;
                     }
-                    match Defuzzifier::from_name(&method.text) {
+                    // The blend's defuzzifiers sample a set: not the weighted ones.
+                    let blend_defuzzifier =
+                        Defuzzifier::from_name(&method.text).filter(|d| !d.is_weighted());
+                    match blend_defuzzifier {
                         Some(d) => defuzzifiers[index] = Some(d),
                         None => self.error(
                             Problem::UnknownDefuzzifier {
                                 name: method.text.clone(),
+                                weighted: false,
                             }
                             .at(method.span),
                         ),
                     }
                 }
-                other => self.not_in_strategy(other, "blend", true),
+                other => self.not_in_strategy(other, Strategy::Blend, true),
             }
         }
         Fusion::Blend {
@@ -1345,7 +1351,7 @@ impl Lowering {
                     }
                 },
                 other => {
-                    self.not_in_strategy(other, "aggregate", true);
+                    self.not_in_strategy(other, Strategy::Aggregate, true);
                     continue;
                 }
             };
@@ -1371,14 +1377,12 @@ impl Lowering {
                     }
                 }
                 ast::FusionStatement::Defuzzify { method, .. } => {
-                    let weighted = Defuzzifier::WEIGHTED
-                        .into_iter()
-                        .find(|d| d.name() == method.text);
-                    match weighted.or_else(|| Defuzzifier::from_name(&method.text)) {
+                    match Defuzzifier::from_name(&method.text) {
                         Some(d) => out.defuzzifier = d,
                         None => self.error(
                             Problem::UnknownDefuzzifier {
                                 name: method.text.clone(),
+                                weighted: true,
                             }
                             .at(method.span),
                         ),

@@ -9,17 +9,13 @@ mod aggregate;
 mod blend;
 mod disable;
 mod lower;
-mod norms;
 mod select;
 
-pub use aggregate::{
-    AggregateOutput, HedgedConclusion, WeightedType, fuzzylite_defuzzify,
-    fuzzylite_defuzzify_within, fuzzylite_degree, weighted_defuzzify,
-};
-pub use blend::{Combine, Context, Defuzzifier, MAXIMUM_TOLERANCE, NamedFusion};
+pub use aggregate::{AggregateOutput, HedgedConclusion};
+pub use blend::{Context, NamedFusion};
 pub use lower::{DEFAULT_MIDPOINTS, lower};
-pub use norms::{Hedge, SNorm, TNorm};
 
+use crate::fuzzy::{Combine, Defuzzifier, Hedge, SNorm, Strategy, TNorm, TieBreak};
 use crate::membership::Shape;
 use crate::source::Span;
 use serde::{Deserialize, Serialize};
@@ -315,48 +311,12 @@ impl Fusion {
         }
     }
 
-    /// The strategy's name as the language writes it.
-    pub fn strategy(&self) -> &'static str {
+    pub fn strategy(&self) -> Strategy {
         match self {
-            Fusion::Lexicographic { .. } => "lexicographic",
-            Fusion::Blend { .. } => "blend",
-            Fusion::Aggregate { .. } => "aggregate",
+            Fusion::Lexicographic { .. } => Strategy::Lexicographic,
+            Fusion::Blend { .. } => Strategy::Blend,
+            Fusion::Aggregate { .. } => Strategy::Aggregate,
         }
-    }
-}
-
-/// How one value is picked from the set left after every behaviour.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TieBreak {
-    Largest,
-    Smallest,
-    /// Smallest |y|; between +v and -v the smaller value, -v.
-    SmallestMagnitude,
-    /// The median element of the set (the lower one of an even count).
-    Middle,
-}
-
-impl TieBreak {
-    pub const ALL: [TieBreak; 4] = [
-        TieBreak::Largest,
-        TieBreak::Smallest,
-        TieBreak::SmallestMagnitude,
-        TieBreak::Middle,
-    ];
-
-    /// The name the language uses.
-    pub fn name(self) -> &'static str {
-        match self {
-            TieBreak::Largest => "largest",
-            TieBreak::Smallest => "smallest",
-            TieBreak::SmallestMagnitude => "smallest_magnitude",
-            TieBreak::Middle => "middle",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<TieBreak> {
-        TieBreak::ALL.into_iter().find(|t| t.name() == name)
     }
 }
 

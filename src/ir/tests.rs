@@ -120,9 +120,10 @@ fn poisoned_terms_do_not_cascade() {
 }
 
 #[test]
-fn tiebreak_names_agree_with_the_diagnostics_list() {
+fn tiebreak_names_come_from_the_vocabulary() {
+    use crate::fuzzy::Vocabulary;
     let names: Vec<&str> = TieBreak::ALL.iter().map(|t| t.name()).collect();
-    assert_eq!(names, crate::diagnostic::TIEBREAKS);
+    assert_eq!(names, TieBreak::bbfm_names().collect::<Vec<_>>());
     assert_eq!(
         TieBreak::from_name("smallest_magnitude"),
         Some(TieBreak::SmallestMagnitude)
@@ -148,7 +149,7 @@ fusion plain: lexicographic { priority b > a  tiebreak u smallest  tiebreak v sm
 fn named_fusions_are_kept_beside_the_default_and_one_can_be_selected() {
     let (mut c, diagnostics) = lower_text(WITH_ALTERNATIVES);
     assert!(diagnostics.is_empty(), "{diagnostics:#?}");
-    assert_eq!(c.fusion.strategy(), "lexicographic");
+    assert_eq!(c.fusion.strategy(), crate::fuzzy::Strategy::Lexicographic);
     let names: Vec<&str> = c.alternatives.iter().map(|a| a.name.as_str()).collect();
     assert_eq!(names, ["cdb", "plain"]);
     c.select_fusion("cdb").expect("named");

@@ -7,7 +7,7 @@
 //! whose cost does not depend on the size of the map.
 
 use super::geometry::{Circle, Point, Segment, Vector};
-use super::world::Grid;
+use super::grid::Grid;
 use rstar::{AABB, PointDistance, RTree, RTreeObject, SelectionFunction};
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,10 +4,11 @@
 //! defuzzification holds on the bundled behaviours.
 
 use super::common::bbfm;
+use bbfm::fuzzy::{Combine, Defuzzifier};
 
 use super::common::{SplitMix, build};
 use bbfm::engine::Engine;
-use bbfm::ir::{Combine, Controller, Defuzzifier, Fusion};
+use bbfm::ir::{Controller, Fusion};
 
 const NAMED: [&str; 3] = ["cdb", "defuzzify_then_combine", "combine_then_defuzzify"];
 

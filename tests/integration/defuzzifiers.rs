@@ -16,8 +16,9 @@
 
 use super::fuzzylite_examples::{agrees, engines, name, pyfuzzylite_outputs, reference_rows};
 use bbfm::engine::Engine;
+use bbfm::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 use bbfm::interchange::{fll, fll_export};
-use bbfm::ir::{Antecedent, Controller, Defuzzifier, Fusion, SNorm, TNorm};
+use bbfm::ir::{Antecedent, Controller, Fusion};
 use std::path::Path;
 
 /// Rows per variant, spread evenly over the engine's dataset: enough to

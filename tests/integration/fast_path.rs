@@ -4,7 +4,8 @@
 
 use super::common::{SplitMix, build};
 use bbfm::engine::Engine;
-use bbfm::ir::{Controller, Fusion, TieBreak};
+use bbfm::fuzzy::TieBreak;
+use bbfm::ir::{Controller, Fusion};
 use proptest::prelude::*;
 
 /// Random inputs that reach the interesting cases: half of them with an

@@ -308,7 +308,10 @@ fn a_sugeno_fcl_engine_is_what_fll_makes_of_the_same_engine() {
     let bbfm::ir::Fusion::Aggregate { outputs, .. } = &summed.fusion else {
         panic!("an aggregate fusion");
     };
-    assert_eq!(outputs[0].defuzzifier, bbfm::ir::Defuzzifier::WeightedSum);
+    assert_eq!(
+        outputs[0].defuzzifier,
+        bbfm::fuzzy::Defuzzifier::WeightedSum
+    );
 }
 
 #[test]

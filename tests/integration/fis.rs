@@ -7,8 +7,9 @@
 use super::common::{relative, source};
 use bbfm::diagnostic::{self, Diagnostic};
 use bbfm::engine::Engine;
+use bbfm::fuzzy::{Defuzzifier, SNorm};
 use bbfm::interchange::fis;
-use bbfm::ir::{Controller, Defuzzifier, Fusion, SNorm};
+use bbfm::ir::{Controller, Fusion};
 use bbfm::membership::Shape;
 use bbfm::source::SourceFile;
 use proptest::prelude::*;

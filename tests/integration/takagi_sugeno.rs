@@ -174,8 +174,8 @@ fn the_checker_names_what_a_weighted_output_cannot_evaluate() {
     blend.fusion = bbfm::ir::Fusion::Blend {
         behaviours: vec![0],
         contexts: Vec::new(),
-        combine: bbfm::ir::Combine::Sets,
-        defuzzifiers: vec![bbfm::ir::Defuzzifier::WeightedSum; 3],
+        combine: bbfm::fuzzy::Combine::Sets,
+        defuzzifiers: vec![bbfm::fuzzy::Defuzzifier::WeightedSum; 3],
     };
     let found: Vec<&str> = bbfm::check::check(&blend).iter().map(|d| d.code).collect();
     assert!(found.contains(&"E0212"), "{found:?}");

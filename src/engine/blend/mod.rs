@@ -7,7 +7,7 @@
 
 use super::Engine;
 use super::trace::{BlendShare, BlendTrace};
-use crate::compile::{Combine, Defuzzifier, MAXIMUM_TOLERANCE};
+use crate::fuzzy::{Combine, Defuzzifier, MAXIMUM_TOLERANCE};
 
 impl Engine {
     /// Every behaviour's weight for the last `fire`: 0 for one that does not

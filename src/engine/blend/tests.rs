@@ -1,8 +1,8 @@
 //! The blend fusion on situations whose answers are worked out by hand.
 
 use super::nearest_zero;
-use crate::compile::Defuzzifier;
 use crate::engine::{Engine, defuzzify};
+use crate::fuzzy::Defuzzifier;
 use crate::source::SourceFile;
 
 /// The paper's introduction in miniature: an obstacle straight ahead makes

@@ -2,32 +2,21 @@
 //! IR's norms and defuzzifiers. Any other name is a custom MATLAB function
 //! (or a fuzzylite extension) and is not imported.
 
-use crate::ir::{Defuzzifier, SNorm, TNorm};
+use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 
 /// `AndMethod` and `ImpMethod`: `min` or `prod`.
 pub fn tnorm(name: &str) -> Option<TNorm> {
-    match name {
-        "min" => Some(TNorm::Minimum),
-        "prod" => Some(TNorm::AlgebraicProduct),
-        _ => None,
-    }
+    TNorm::from_matlab_name(name)
 }
 
-/// `OrMethod`: `max` or `probor` (a + b - ab).
+/// `OrMethod`: `max` or `probor` (a + b - ab); `sum` only aggregates.
 pub fn or_method(name: &str) -> Option<SNorm> {
-    match name {
-        "max" => Some(SNorm::Maximum),
-        "probor" => Some(SNorm::AlgebraicSum),
-        _ => None,
-    }
+    SNorm::from_matlab_name(name).filter(|s| *s != SNorm::UnboundedSum)
 }
 
 /// `AggMethod`: `max`, `probor` or `sum` (MATLAB's sum is not bounded by 1).
 pub fn agg_method(name: &str) -> Option<SNorm> {
-    match name {
-        "sum" => Some(SNorm::UnboundedSum),
-        _ => or_method(name),
-    }
+    SNorm::from_matlab_name(name)
 }
 
 /// How `DefuzzMethod` can be evaluated on an output with universe `[min, max]`.
@@ -68,17 +57,16 @@ pub fn defuzz(name: &str, min: f64, max: f64) -> Defuzz {
             Defuzz::Unsupported("an output range with negative and positive values")
         }
     };
-    match name {
-        "centroid" => Defuzz::Exact(Defuzzifier::Centroid),
-        "mom" => Defuzz::Exact(Defuzzifier::MeanOfMaximum),
-        "som" => by_magnitude(true),
-        "lom" => by_magnitude(false),
-        "bisector" => Defuzz::Differs(
+    match Defuzzifier::from_matlab_name(name) {
+        Some(d @ (Defuzzifier::Centroid | Defuzzifier::MeanOfMaximum)) => Defuzz::Exact(d),
+        Some(Defuzzifier::SmallestOfMaximum) => by_magnitude(true),
+        Some(Defuzzifier::LargestOfMaximum) => by_magnitude(false),
+        Some(Defuzzifier::Bisector) => Defuzz::Differs(
             Defuzzifier::Bisector,
             "MATLAB's bisector is the first sample where the running sum of the set reaches half its total; bbfm's (fuzzylite's) is the mean of the samples nearest to half, which can be one sample away",
         ),
-        "wtaver" | "wtsum" => Defuzz::Sugeno,
-        _ => Defuzz::Unknown,
+        Some(Defuzzifier::WeightedAverage | Defuzzifier::WeightedSum) => Defuzz::Sugeno,
+        None => Defuzz::Unknown,
     }
 }
 

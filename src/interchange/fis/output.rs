@@ -6,7 +6,8 @@ use super::methods::{self, Defuzz};
 use super::text::{self, Piece};
 use super::{Importer, Kind, SAMPLE_POINTS, custom, unsupported};
 use crate::diagnostic::{Problem, Severity};
-use crate::ir::{AggregateOutput, Defuzzifier, SNorm, Variable, WeightedType};
+use crate::fuzzy::{Defuzzifier, SNorm, WeightedType};
+use crate::ir::{AggregateOutput, Variable};
 
 impl<'a> Importer<'a> {
     /// MATLAB's samples: `min, min + step, ..., max`, 101 points. The step is

@@ -9,7 +9,8 @@
 
 use super::text::{Piece, number};
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::ir::{Antecedent, Consequent, Hedge, Variable};
+use crate::fuzzy::Hedge;
+use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
 /// A parsed rule.

@@ -1,6 +1,7 @@
 use super::*;
 use crate::diagnostic::Severity;
-use crate::ir::{Antecedent, Defuzzifier, SNorm, TNorm};
+use crate::fuzzy::{Defuzzifier, SNorm, TNorm};
+use crate::ir::Antecedent;
 use crate::membership::Shape;
 
 const DIMMER: &str = "[System]
@@ -128,7 +129,10 @@ fn a_sugeno_system_imports_with_weighted_outputs_and_no_grid() {
     // term-grouped weighted sum MATLAB's per-rule one (see the module notes).
     assert_eq!(outputs[0].aggregation, SNorm::UnboundedSum);
     assert_eq!(outputs[0].defuzzifier, Defuzzifier::WeightedSum);
-    assert_eq!(outputs[0].weighted, crate::ir::WeightedType::TakagiSugeno);
+    assert_eq!(
+        outputs[0].weighted,
+        crate::fuzzy::WeightedType::TakagiSugeno
+    );
     assert_eq!(outputs[0].default, Some(1.0));
     let without = sugeno_dimmer().replace("DefuzzMethod='wtsum'\n", "");
     let (controller, diagnostics) = import(&without);

@@ -1,0 +1,24 @@
+//! The vocabulary of fuzzy logic the language names: every enum of the
+//! language (t-norms, s-norms, hedges, defuzzifiers, weighted types, fusion
+//! strategies, tie-breaks, combine modes) with its formula, its values and
+//! one table of its names in bbfm, fuzzylite, FCL and MATLAB
+//! ([`Vocabulary`]). A leaf beside `membership` (the shapes): lowering,
+//! diagnostics, the importers and exporters and the engine all read these,
+//! and nothing here knows any of them.
+
+mod defuzzifier;
+mod fusion;
+mod hedge;
+mod norm;
+mod vocabulary;
+mod weighted;
+
+pub use defuzzifier::{
+    Defuzzifier, MAXIMUM_TOLERANCE, fuzzylite_defuzzify, fuzzylite_defuzzify_within,
+    fuzzylite_degree, weighted_defuzzify,
+};
+pub use fusion::{Combine, Strategy, TieBreak};
+pub use hedge::Hedge;
+pub use norm::{SNorm, TNorm};
+pub use vocabulary::{Names, Vocabulary, one_of};
+pub use weighted::WeightedType;
