@@ -139,31 +139,41 @@ fn file_json(source: &SourceFile, diagnostics: &[Diagnostic]) -> serde_json::Val
     serde_json::json!({ "format_version": 1, "file": source.name, "diagnostics": items })
 }
 
-/// `bbfm explain CODE`: a lint's documentation.
+/// `bbfm explain CODE`: a lint's or an error code's documentation.
 pub fn explain(code: &str) -> u8 {
-    match lint::find(code) {
-        Some(lint) => {
-            let level = match lint.default {
-                Level::Allow => "allowed",
-                Level::Hint => "a hint",
-                Level::Warn => "a warning",
-                Level::Deny => "an error",
-            };
-            outln!(
-                "{} {}: {}\n\nBy default {level}.\n\n{}",
-                lint.code,
-                lint.name,
-                lint.summary,
-                lint.doc
-            );
-            OK
-        }
-        None => {
-            errln!("error: `{code}` is not a lint code or name; the lints are:");
-            for lint in lint::LINTS {
-                errln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
-            }
-            USAGE
-        }
+    if let Some(lint) = lint::find(code) {
+        let level = match lint.default {
+            Level::Allow => "allowed",
+            Level::Hint => "a hint",
+            Level::Warn => "a warning",
+            Level::Deny => "an error",
+        };
+        outln!(
+            "{} {}: {}\n\nBy default {level}.\n\n{}",
+            lint.code,
+            lint.name,
+            lint.summary,
+            lint.doc
+        );
+        return OK;
     }
+    if let Some(error) = crate::diagnostic::codes::find(code) {
+        outln!(
+            "{} {}: {}\n\n{}",
+            error.code,
+            error.name,
+            error.summary,
+            error.doc
+        );
+        return OK;
+    }
+    errln!("error: `{code}` is not a lint or error code or name; the lints are:");
+    for lint in lint::LINTS {
+        errln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
+    }
+    errln!("and the error codes:");
+    for error in crate::diagnostic::codes::all() {
+        errln!("  {} {:<38} {}", error.code, error.name, error.summary);
+    }
+    USAGE
 }

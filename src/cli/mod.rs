@@ -85,7 +85,7 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Lint rule files: find what is wrong with a controller before it runs.
     Lint(lint::LintArgs),
-    /// Explain a lint code (L001...) or name.
+    /// Explain a lint (L001...) or an error code (E0102...), by code or name.
     Explain { code: String },
     /// Simulate the robot in scenario worlds with a controller.
     Sim(sim::SimArgs),

@@ -42,12 +42,26 @@ fn there_are_at_least_25_single_defect_fixtures_covering_every_code() {
         .collect();
     covered.sort();
     covered.dedup();
-    for code in [
-        "E0001", "E0101", "E0102", "E0103", "E0104", "E0105", "E0106", "E0107", "E0108", "E0109",
-        "E0110", "E0111", "E0112", "E0113", "E0114", "E0115", "E0116", "E0117", "E0118", "E0119",
-        "E0120", "E0121", "E0122", "E0123", "E0124", "E0201", "E0202", "E0203", "E0204", "E0205",
-        "E0206", "E0207", "E0208", "E0210", "E0211", "E0215", "E0140", "E0141", "E0216", "E0217",
-    ] {
-        assert!(covered.iter().any(|c| c == code), "no fixture for {code}");
+    // Every code of the rule language (E00xx-E02xx in the registry) has a
+    // fixture, or an integration test that triggers it and asserts its code
+    // (E0002, not UTF-8, cannot be a text fixture; the Takagi-Sugeno checks
+    // are tested with the engines they guard).
+    let tests: String = super::common::files_with_extension("tests/integration", "rs")
+        .iter()
+        .filter(|f| !f.ends_with("fixtures.rs"))
+        .map(|f| std::fs::read_to_string(f).expect("readable"))
+        .collect();
+    for code in bbfm::diagnostic::codes::all() {
+        if code.code >= "E0300" {
+            continue;
+        }
+        let asserted = tests.contains(&format!("\"{}\"", code.code))
+            || tests.contains(&format!("[{}]", code.code));
+        assert!(
+            asserted || covered.iter().any(|c| c == code.code),
+            "no fixture in tests/data/check and no test for {} ({})",
+            code.code,
+            code.name
+        );
     }
 }

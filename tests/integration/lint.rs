@@ -219,7 +219,25 @@ fn explain_prints_the_documentation_of_every_lint() {
     }
     let out = bbfm(&["explain", "L999"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("L005 coverage-gap"));
+    let listing = String::from_utf8_lossy(&out.stderr);
+    assert!(listing.contains("L005 coverage-gap"), "{listing}");
+    assert!(listing.contains("E0102 unknown-term"), "{listing}");
+}
+
+#[test]
+fn explain_prints_the_documentation_of_every_error_code() {
+    for code in bbfm::diagnostic::codes::all() {
+        for key in [code.code, code.name] {
+            let out = bbfm(&["explain", key]);
+            assert_eq!(out.status.code(), Some(0), "{key}");
+            let text = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                text.starts_with(&format!("{} {}: {}", code.code, code.name, code.summary))
+                    && text.contains(code.doc),
+                "{text}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -1,0 +1,102 @@
+//! Other formats (E05xx): FLL (fuzzylite), FIS (MATLAB) and FCL (IEC 61131-7) files.
+
+use super::Code;
+
+pub const CODES: &[Code] = &[
+    Code {
+        code: "E0501",
+        name: "fll-unsupported",
+        summary: "an FLL construct bbfm does not import",
+        doc: "The file uses a fuzzylite feature bbfm cannot represent; the message names it.",
+    },
+    Code {
+        code: "E0502",
+        name: "fll-syntax",
+        summary: "FLL text that does not parse",
+        doc: "A line of the FLL file does not follow fuzzylite's format; the message says what was expected.",
+    },
+    Code {
+        code: "E0503",
+        name: "fll-unknown-name",
+        summary: "an FLL name fuzzylite does not know",
+        doc: "A norm, defuzzifier, term class or activation that fuzzylite lacks; the help suggests the nearest.",
+    },
+    Code {
+        code: "E0511",
+        name: "fis-unsupported",
+        summary: "a FIS construct bbfm does not import",
+        doc: "A custom MATLAB function or a method bbfm lacks; the message names it.",
+    },
+    Code {
+        code: "E0512",
+        name: "fis-syntax",
+        summary: "FIS text that does not parse",
+        doc: "A line of the FIS file is not `key=value` in its section, or a value is malformed.",
+    },
+    Code {
+        code: "E0513",
+        name: "fis-count",
+        summary: "a FIS count that disagrees with what follows",
+        doc: "A membership function's parameter vector, `NumInputs` or a rule's width does not match.",
+    },
+    Code {
+        code: "E0514",
+        name: "fis-index",
+        summary: "a FIS rule index out of range",
+        doc: "A rule names an input or output term by a number beyond the variable's terms.",
+    },
+    Code {
+        code: "E0515",
+        name: "fis-missing",
+        summary: "a FIS key or section that is missing",
+        doc: "A required key (`Range`, `NumMFs`, ...) or section is absent.",
+    },
+    Code {
+        code: "E0516",
+        name: "fis-duplicate",
+        summary: "a FIS key given twice",
+        doc: "A key appears twice in one section; keep one.",
+    },
+    Code {
+        code: "E0517",
+        name: "fis-differs-from-matlab",
+        summary: "a FIS method bbfm evaluates differently from MATLAB",
+        doc: "bbfm reads the file, but a method (e.g. MATLAB's bisector) can give a different value; the message says how (a warning).",
+    },
+    Code {
+        code: "E0531",
+        name: "fcl-unsupported",
+        summary: "an FCL construct bbfm does not import",
+        doc: "The message names the construct (e.g. jFuzzyLogic's COGF).",
+    },
+    Code {
+        code: "E0532",
+        name: "fcl-syntax",
+        summary: "FCL text that does not parse",
+        doc: "The message says what IEC 61131-7's grammar expected at the caret.",
+    },
+    Code {
+        code: "E0533",
+        name: "fcl-unknown-name",
+        summary: "an FCL name that is no norm, defuzzifier or term",
+        doc: "A method, ACCU, AND/OR/ACT name or a term name the file does not declare.",
+    },
+    Code {
+        code: "E0534",
+        name: "fcl-duplicate",
+        summary: "an FCL name declared twice",
+        doc: "A variable, term or rule block declared twice; keep one.",
+    },
+    Code {
+        code: "E0535",
+        name: "fcl-conflicting-settings",
+        summary: "two FCL settings of one output that disagree",
+        doc: "Two rule blocks give one output different ACCU (or similar) settings; bbfm needs one.",
+    },
+    Code {
+        code: "E0536",
+        name: "fcl-mixed-and-or",
+        summary: "an FCL rule mixing AND and OR without brackets",
+        doc: "fuzzylite and jFuzzyLogic read such a rule differently; add brackets to say which is meant (a warning).",
+    },
+];
