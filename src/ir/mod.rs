@@ -13,7 +13,9 @@ mod select;
 
 pub use aggregate::{AggregateOutput, HedgedConclusion};
 pub use blend::{Context, NamedFusion};
+pub use disable::NoSuchBehaviour;
 pub use lower::{DEFAULT_MIDPOINTS, lower};
+pub use select::NoSuchFusion;
 
 use crate::fuzzy::{Combine, Defuzzifier, Hedge, SNorm, Strategy, TNorm, TieBreak};
 use crate::membership::Shape;

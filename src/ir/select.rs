@@ -5,16 +5,11 @@ use super::Controller;
 
 impl Controller {
     /// Makes the alternative fusion `name` the active one (`Controller::fusion`).
-    pub fn select_fusion(&mut self, name: &str) -> Result<(), String> {
+    pub fn select_fusion(&mut self, name: &str) -> Result<(), NoSuchFusion> {
         let Some(alternative) = self.alternatives.iter().find(|a| a.name == name) else {
-            let known: Vec<&str> = self.alternatives.iter().map(|a| a.name.as_str()).collect();
-            return Err(if known.is_empty() {
-                format!("no fusion `{name}` to select; the file has only its default fusion")
-            } else {
-                format!(
-                    "no fusion `{name}` to select; the named fusions are {}",
-                    known.join(", ")
-                )
+            return Err(NoSuchFusion {
+                name: name.to_string(),
+                known: self.alternatives.iter().map(|a| a.name.clone()).collect(),
             });
         };
         self.fusion = alternative.fusion.clone();
@@ -22,3 +17,31 @@ impl Controller {
         Ok(())
     }
 }
+
+/// `select_fusion` of a name the file has no fusion of.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NoSuchFusion {
+    pub name: String,
+    /// The file's named fusions.
+    pub known: Vec<String>,
+}
+
+impl std::fmt::Display for NoSuchFusion {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let name = &self.name;
+        if self.known.is_empty() {
+            write!(
+                f,
+                "no fusion `{name}` to select; the file has only its default fusion"
+            )
+        } else {
+            let known = self.known.join(", ");
+            write!(
+                f,
+                "no fusion `{name}` to select; the named fusions are {known}"
+            )
+        }
+    }
+}
+
+impl std::error::Error for NoSuchFusion {}

@@ -175,8 +175,11 @@ fn named_fusions_are_kept_beside_the_default_and_one_can_be_selected() {
     c.select_fusion("plain").expect("named");
     assert_eq!(c.fusion.participants(), &[1, 0]);
     let error = c.select_fusion("lexicographic").expect_err("not a name");
+    assert_eq!(error.known, ["cdb", "plain"]);
     assert!(
-        error.contains("the named fusions are cdb, plain"),
+        error
+            .to_string()
+            .contains("the named fusions are cdb, plain"),
         "{error}"
     );
 }

@@ -143,6 +143,32 @@ fn signal(name: &str) -> Option<Signal> {
 /// The input names the simulator provides.
 pub const SIGNALS: &str = "d_l, d_f, d_r (sonar groups, eq. 4), alpha (eq. 2), rho (eq. 1), e_d (eq. 3), d_1 ... d_8 (single sensors), and the memory signals stall_s, rho_gap, X_prev (the previous decision of any output X) and S_hold (a sonar signal S held: it falls at once, rises at most 0.5 m/s)";
 
+/// Why a controller cannot drive the simulated robot.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum BindError {
+    /// An input named after no signal of the simulator.
+    NoSignal(String),
+    /// `u` or `omega` missing from the outputs.
+    NoOutput(String),
+}
+
+impl std::fmt::Display for BindError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BindError::NoSignal(name) => write!(
+                f,
+                "the simulator has no signal `{name}` for the controller's input; it provides {SIGNALS}"
+            ),
+            BindError::NoOutput(name) => write!(
+                f,
+                "the controller has no output `{name}`; the simulator drives the robot with outputs `u` (m/s) and `omega` (rad/s)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for BindError {}
+
 /// A compiled rule file bound to the simulator's signals by input name;
 /// its outputs must be `u` and `omega`.
 #[derive(Debug, Clone)]
@@ -161,7 +187,7 @@ pub struct FuzzyController {
 }
 
 impl FuzzyController {
-    pub fn new(engine: Engine) -> Result<FuzzyController, String> {
+    pub fn new(engine: Engine) -> Result<FuzzyController, BindError> {
         let tables = engine.tables();
         let previous_output = |name: &str| {
             let output = name.strip_suffix("_prev")?;
@@ -176,11 +202,14 @@ impl FuzzyController {
                     return Ok(Binding::plain(Signal::PreviousOutput(k)));
                 }
                 if let Some(sonar) = name.strip_suffix("_hold").and_then(sonar_signal) {
-                    return Ok(Binding { signal: sonar, held: true });
+                    return Ok(Binding {
+                        signal: sonar,
+                        held: true,
+                    });
                 }
-                signal(name).map(Binding::plain).ok_or_else(|| {
-                    format!("the simulator has no signal `{name}` for the controller's input; it provides {SIGNALS}")
-                })
+                signal(name)
+                    .map(Binding::plain)
+                    .ok_or_else(|| BindError::NoSignal(name.to_string()))
             })
             .collect::<Result<Vec<_>, _>>()?;
         let output = |name: &str| {
@@ -188,7 +217,7 @@ impl FuzzyController {
                 .outputs
                 .iter()
                 .position(|o| o.name == name)
-                .ok_or_else(|| format!("the controller has no output `{name}`; the simulator drives the robot with outputs `u` (m/s) and `omega` (rad/s)"))
+                .ok_or_else(|| BindError::NoOutput(name.to_string()))
         };
         let (u, omega) = (output("u")?, output("omega")?);
         let initial: Vec<f64> = tables

@@ -141,7 +141,8 @@ impl<'a> Tuner<'a> {
             return Err(TuneError::NoParameters);
         }
         let tables = crate::compile::compile(controller);
-        FuzzyController::new(Engine::new(tables)).map_err(TuneError::Unsimulable)?;
+        FuzzyController::new(Engine::new(tables))
+            .map_err(|e| TuneError::Unsimulable(e.to_string()))?;
         let start: Vec<f64> = parameters.iter().map(|p| normalise(p, p.value)).collect();
         let mut tuner = Tuner {
             name: source.name.clone(),
@@ -289,7 +290,7 @@ impl<'a> Tuner<'a> {
         match FuzzyController::new(Engine::new(tables)) {
             Ok(fuzzy) => Ok((evaluated, fuzzy)),
             Err(why) => {
-                evaluated.infeasible = vec![why];
+                evaluated.infeasible = vec![why.to_string()];
                 Err(evaluated)
             }
         }
@@ -302,7 +303,8 @@ pub fn tally_worlds(
     training: Training,
     on_pair: &(dyn Fn() + Sync),
 ) -> Result<Vec<Tally>, String> {
-    let fuzzy = FuzzyController::new(Engine::new(crate::compile::compile(controller)))?;
+    let fuzzy = FuzzyController::new(Engine::new(crate::compile::compile(controller)))
+        .map_err(|e| e.to_string())?;
     Ok(training
         .worlds
         .par_iter()

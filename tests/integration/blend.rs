@@ -120,7 +120,10 @@ fn combining_then_defuzzifying_drives_into_the_obstacle_between_two_turns() {
 #[test]
 fn selecting_an_unknown_fusion_names_the_known_ones() {
     let (mut controller, _) = build("rules/bbfm.bbfm");
-    let error = controller.select_fusion("cbd").expect_err("unknown");
+    let error = controller
+        .select_fusion("cbd")
+        .expect_err("unknown")
+        .to_string();
     assert!(
         error.contains("`cbd`")
             && error.contains("cdb, defuzzify_then_combine, combine_then_defuzzify"),

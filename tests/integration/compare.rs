@@ -109,7 +109,10 @@ fn a_disabled_behaviour_leaves_the_priority_and_the_decision() {
         .map(|&b| tables.behaviours[b].name.as_str())
         .collect();
     assert_eq!(names, ["obstacle_avoidance", "goal_reaching"]);
-    let error = controller.disable_behaviour("dance").expect_err("unknown");
+    let error = controller
+        .disable_behaviour("dance")
+        .expect_err("unknown")
+        .to_string();
     assert!(
         error.contains("obstacle_avoidance, goal_reaching, local_minimum_avoidance"),
         "{error}"

@@ -84,6 +84,11 @@ fn a_controller_with_unknown_signals_is_refused() {
     );
     let (_, tables) = bbfm::frontend::build(&file).expect("valid");
     let error = FuzzyController::new(Engine::new(tables)).expect_err("no such signal");
+    assert_eq!(
+        error,
+        bbfm::sim::controller::BindError::NoSignal("lidar".into())
+    );
+    let error = error.to_string();
     assert!(
         error.contains("no signal `lidar`") && error.contains("d_l, d_f, d_r"),
         "{error}"
