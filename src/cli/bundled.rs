@@ -20,7 +20,7 @@ pub const DEFAULT_REPORT: &str = "report";
 /// Every `scenarios/*.toml`, sorted.
 pub fn bundled_scenarios() -> Result<Vec<PathBuf>, u8> {
     toml_files_in(Path::new(DEFAULT_SCENARIOS)).map_err(|error| {
-        errln!("error: cannot read `{DEFAULT_SCENARIOS}/`: {error}");
+        fail!("cannot read `{DEFAULT_SCENARIOS}/`: {error}");
         USAGE
     })
 }

@@ -97,19 +97,19 @@ fn fuzzy(path: &Path, fusion: Option<&str>, disable: &[String]) -> Result<SimCon
     if let Some(name) = fusion
         && let Err(message) = ir.select_fusion(name)
     {
-        errln!("error: {}: {message}", path.display());
+        fail!("{}: {message}", path.display());
         return Err(INPUT_ERRORS);
     }
     for name in disable {
         if let Err(message) = ir.disable_behaviour(name) {
-            errln!("error: {}: {message}", path.display());
+            fail!("{}: {message}", path.display());
             return Err(INPUT_ERRORS);
         }
     }
     let tables = crate::compile::compile(&ir);
     if tables.priority.is_empty() {
-        errln!(
-            "error: {}: no behaviour is left to drive the robot\n  = help: disable fewer behaviours",
+        fail!(
+            "{}: no behaviour is left to drive the robot\n  = help: disable fewer behaviours",
             path.display()
         );
         return Err(INPUT_ERRORS);
@@ -117,7 +117,7 @@ fn fuzzy(path: &Path, fusion: Option<&str>, disable: &[String]) -> Result<SimCon
     match FuzzyController::new(Engine::new(tables)) {
         Ok(c) => Ok(SimController::Fuzzy(Box::new(c))),
         Err(message) => {
-            errln!("error: {}: {message}", path.display());
+            fail!("{}: {message}", path.display());
             Err(INPUT_ERRORS)
         }
     }
@@ -126,7 +126,7 @@ fn fuzzy(path: &Path, fusion: Option<&str>, disable: &[String]) -> Result<SimCon
 /// Resolves `spec`: an existing file is a rule file; otherwise a name.
 pub fn resolve(spec: &str) -> Result<Resolved, u8> {
     if spec.is_empty() {
-        errln!("error: an empty controller name");
+        fail!("an empty controller name");
         return Err(USAGE);
     }
     let path = PathBuf::from(spec);
@@ -160,8 +160,8 @@ pub fn resolve(spec: &str) -> Result<Resolved, u8> {
     }
     let mut names: Vec<&str> = named.keys().map(String::as_str).collect();
     names.extend(crate::baseline::NAMES);
-    errln!(
-        "error: `{spec}` is neither a rule file nor a known controller\n  = help: give a path to a .bbfm file, or one of: {}",
+    fail!(
+        "`{spec}` is neither a rule file nor a known controller\n  = help: give a path to a .bbfm file, or one of: {}",
         names.join(", ")
     );
     Err(USAGE)

@@ -25,7 +25,7 @@ fn controller(rules: &str) -> Result<FuzzyController, u8> {
         count
     );
     FuzzyController::new(Engine::new(tables)).map_err(|message| {
-        errln!("error: {}: {message}", source.name);
+        fail!("{}: {message}", source.name);
         INPUT_ERRORS
     })
 }
@@ -54,7 +54,7 @@ pub fn run() -> u8 {
         let summaries = summaries(&scenarios, &results);
         let dir = Path::new(DEFAULT_REPORT).join(name);
         if let Err(error) = write_out(&dir, &scenarios, &results, &summaries, false) {
-            errln!("error: cannot write `{}/`: {error}", dir.display());
+            fail!("cannot write `{}/`: {error}", dir.display());
             return USAGE;
         }
         total += results.iter().map(Vec::len).sum::<usize>();
@@ -66,7 +66,7 @@ pub fn run() -> u8 {
         &summary,
         format!("# The bundled controllers on the bundled worlds\n\n{table}"),
     ) {
-        errln!("error: cannot write `{}`: {error}", summary.display());
+        fail!("cannot write `{}`: {error}", summary.display());
         return USAGE;
     }
     let folders: Vec<String> = controllers

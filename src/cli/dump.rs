@@ -25,7 +25,7 @@ fn print_json(value: &impl serde::Serialize) -> u8 {
             OK
         }
         Err(error) => {
-            errln!("error: cannot serialise: {error}");
+            fail!("cannot serialise: {error}");
             super::USAGE
         }
     }

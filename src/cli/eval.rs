@@ -103,14 +103,14 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
     let inputs = match inputs_from_sets(engine, &args.set) {
         Ok(inputs) => inputs,
         Err(message) => {
-            errln!("error: {message}");
+            fail!("{message}");
             return USAGE;
         }
     };
     let trace = match engine.decide_traced(&inputs) {
         Ok(trace) => trace,
         Err(error) => {
-            errln!("error: {error}");
+            fail!("{error}");
             return INPUT_ERRORS;
         }
     };
@@ -323,7 +323,7 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
         let decision = match engine.decide(row) {
             Ok(decision) => decision,
             Err(error) => {
-                errln!("error: {}: {error}", source.name);
+                fail!("{}: {error}", source.name);
                 return INPUT_ERRORS;
             }
         };

@@ -57,10 +57,7 @@ pub fn run(args: &ExportArgs) -> u8 {
             } else {
                 "FCL"
             };
-            errln!(
-                "error: {} cannot be written as {format}:",
-                args.file.display()
-            );
+            fail!("{} cannot be written as {format}:", args.file.display());
             for problem in problems {
                 errln!("  - {problem}");
             }
@@ -91,7 +88,7 @@ fn run_c(args: &ExportArgs, tables: &crate::compile::Tables) -> u8 {
             emit(args.output.as_deref(), &header.text, Some(&summary))
         }
         Err(error) => {
-            errln!("error: {error}");
+            fail!("{error}");
             USAGE
         }
     }
@@ -104,7 +101,7 @@ fn emit(path: Option<&Path>, text: &str, summary: Option<&str>) -> u8 {
         return OK;
     };
     if let Err(error) = std::fs::write(path, text) {
-        errln!("error: cannot write `{}`: {error}", path.display());
+        fail!("cannot write `{}`: {error}", path.display());
         return USAGE;
     }
     match summary {

@@ -19,12 +19,12 @@ pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
     // Only regular files of sane size: /dev/zero or a FIFO must not hang the run.
     match std::fs::metadata(path) {
         Ok(meta) if !meta.is_file() => {
-            errln!("error: cannot read `{name}`: not a regular file");
+            fail!("cannot read `{name}`: not a regular file");
             return Err(USAGE);
         }
         Ok(meta) if meta.len() > MAX_FILE_BYTES => {
-            errln!(
-                "error: cannot read `{name}`: {} bytes, more than the {MAX_FILE_BYTES} bbfm reads",
+            fail!(
+                "cannot read `{name}`: {} bytes, more than the {MAX_FILE_BYTES} bbfm reads",
                 meta.len()
             );
             return Err(USAGE);
@@ -32,7 +32,7 @@ pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
         _ => {}
     }
     let mut bytes = std::fs::read(path).map_err(|error| {
-        errln!("error: cannot read `{name}`: {error}");
+        fail!("cannot read `{name}`: {error}");
         USAGE
     })?;
     // A UTF-8 byte order mark is not part of the text.
@@ -84,8 +84,8 @@ pub fn parse_profile(name: &str) -> Result<Profile, String> {
 /// aggregate fusion has no conventions to change, which is a usage error.
 pub fn apply_profile(path: &Path, controller: &mut Controller, profile: Profile) -> Result<(), u8> {
     if !matches!(controller.fusion, crate::ir::Fusion::Aggregate { .. }) {
-        errln!(
-            "error: {}: `--profile {}` sets the conventions of an imported engine (the aggregate fusion); this controller's fusion is {}",
+        fail!(
+            "{}: `--profile {}` sets the conventions of an imported engine (the aggregate fusion); this controller's fusion is {}",
             path.display(),
             profile.name(),
             controller.fusion.strategy()
@@ -118,7 +118,7 @@ pub fn load_with(
             Ok((source, controller, tables))
         }
         Err(message) => {
-            errln!("error: {}: {message}", path.display());
+            fail!("{}: {message}", path.display());
             Err(USAGE)
         }
     }

@@ -62,10 +62,7 @@ pub fn run(args: &ImportArgs) -> u8 {
     let text = match bbfm_text::write(&controller, &header) {
         Ok(text) => text,
         Err(problems) => {
-            errln!(
-                "error: {} cannot be written as a bbfm rule file:",
-                source.name
-            );
+            fail!("{} cannot be written as a bbfm rule file:", source.name);
             for problem in problems {
                 errln!("  - {problem}");
             }
@@ -73,8 +70,8 @@ pub fn run(args: &ImportArgs) -> u8 {
         }
     };
     if let Err(difference) = reads_back(&controller, &text) {
-        errln!(
-            "error: internal: the rule file written for {} does not read back to the same controller ({difference}); please report this",
+        fail!(
+            "internal: the rule file written for {} does not read back to the same controller ({difference}); please report this",
             source.name
         );
         return USAGE;
@@ -90,7 +87,7 @@ pub fn run(args: &ImportArgs) -> u8 {
                 OK
             }
             Err(error) => {
-                errln!("error: cannot write `{}`: {error}", path.display());
+                fail!("cannot write `{}`: {error}", path.display());
                 USAGE
             }
         },

@@ -75,7 +75,7 @@ pub fn run(args: &LintArgs) -> u8 {
     let options = match options(args) {
         Ok(options) => options,
         Err(message) => {
-            errln!("error: {message}");
+            fail!("{message}");
             return USAGE;
         }
     };
@@ -167,7 +167,7 @@ pub fn explain(code: &str) -> u8 {
         );
         return OK;
     }
-    errln!("error: `{code}` is not a lint or error code or name; the lints are:");
+    fail!("`{code}` is not a lint or error code or name; the lints are:");
     for lint in lint::LINTS {
         errln!("  {} {:<26} {}", lint.code, lint.name, lint.summary);
     }

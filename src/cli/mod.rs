@@ -27,6 +27,13 @@ macro_rules! errln {
     }};
 }
 
+/// `error: ...` on stderr, worded by `cli::errors` (never panics).
+macro_rules! fail {
+    ($($arg:tt)*) => {
+        crate::cli::errors::report(format_args!($($arg)*))
+    };
+}
+
 /// `println!` that never panics; see `out!`.
 macro_rules! outln {
     ($($arg:tt)*) => {{
@@ -41,6 +48,7 @@ mod compare;
 mod controllers;
 mod default_job;
 mod dump;
+mod errors;
 mod eval;
 mod export;
 mod files;

@@ -58,14 +58,11 @@ pub fn run(command: &WorldsCommand) -> u8 {
 
 fn generate(args: &GenerateArgs) -> u8 {
     if !(1..=MAX_COUNT).contains(&args.count) {
-        errln!("error: --count must be between 1 and {MAX_COUNT}");
+        fail!("--count must be between 1 and {MAX_COUNT}");
         return USAGE;
     }
     if !(1..=super::sim::MAX_RUNS).contains(&args.runs) {
-        errln!(
-            "error: --runs must be between 1 and {}",
-            super::sim::MAX_RUNS
-        );
+        fail!("--runs must be between 1 and {}", super::sim::MAX_RUNS);
         return USAGE;
     }
     let mut command = format!(
@@ -90,12 +87,12 @@ fn generate(args: &GenerateArgs) -> u8 {
     let generated = match worlds::generate(&request) {
         Ok(generated) => generated,
         Err(exhausted) => {
-            errln!("error: {exhausted}; try another --seed");
+            fail!("{exhausted}; try another --seed");
             return INPUT_ERRORS;
         }
     };
     if let Err(error) = write_all(&args.out, &worlds::files(&request, &generated)) {
-        errln!("error: cannot write `{}`: {error}", args.out.display());
+        fail!("cannot write `{}`: {error}", args.out.display());
         return USAGE;
     }
     outln!(

@@ -32,7 +32,7 @@ pub struct CompareArgs {
 
 pub fn run(args: &CompareArgs) -> u8 {
     if args.runs.is_some_and(|r| r == 0 || r > MAX_RUNS) {
-        errln!("error: --runs must be between 1 and 100,000");
+        fail!("--runs must be between 1 and 100,000");
         return USAGE;
     }
     let scenario_paths = if args.scenarios.is_empty() {
@@ -52,7 +52,7 @@ pub fn run(args: &CompareArgs) -> u8 {
         args.controllers.clone()
     };
     if specs.is_empty() {
-        errln!("error: no controllers to compare: name some with --controllers");
+        fail!("no controllers to compare: name some with --controllers");
         return USAGE;
     }
     let mut controllers: Vec<Resolved> = Vec::new();
@@ -79,7 +79,7 @@ pub fn run(args: &CompareArgs) -> u8 {
         summaries: &summaries,
     };
     if let Err(error) = comparison.write(&args.out) {
-        errln!("error: cannot write `{}`: {error}", args.out.display());
+        fail!("cannot write `{}`: {error}", args.out.display());
         return USAGE;
     }
     if args.json {

@@ -126,7 +126,7 @@ pub fn run_all<C: Controller + Clone + Send + Sync>(
 
 pub fn run_cli(args: &SimArgs) -> u8 {
     if args.runs.is_some_and(|r| r == 0 || r > MAX_RUNS) {
-        errln!("error: --runs must be between 1 and 100,000");
+        fail!("--runs must be between 1 and 100,000");
         return USAGE;
     }
     if args.watch {
@@ -154,7 +154,7 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)
     {
-        errln!("error: cannot write `{}`: {error}", dir.display());
+        fail!("cannot write `{}`: {error}", dir.display());
         return USAGE;
     }
     if args.trace && args.out.is_none() {

@@ -33,12 +33,12 @@ pub fn run(args: &SimArgs) -> u8 {
         Err(code) => return code,
     };
     if let Some(missing) = args.scenarios.iter().find(|p| !p.is_file()) {
-        errln!("error: cannot watch `{}`: no such file", missing.display());
+        fail!("cannot watch `{}`: no such file", missing.display());
         return super::super::USAGE;
     }
     let Some(rules) = rules else {
-        errln!(
-            "error: `{}` is built in: there is no rule file to watch",
+        fail!(
+            "`{}` is built in: there is no rule file to watch",
             args.controller
         );
         return super::super::USAGE;

@@ -52,7 +52,7 @@ pub struct TuneArgs {
 
 pub fn run(args: &TuneArgs) -> u8 {
     if let Err(message) = usage(args) {
-        errln!("error: {message}");
+        fail!("{message}");
         return USAGE;
     }
     let (source, controller, _) = match load(&args.rules) {
@@ -92,7 +92,7 @@ pub fn run(args: &TuneArgs) -> u8 {
         Ok(t) => t,
         Err(error @ (TuneError::NoParameters | TuneError::Unsimulable(_))) => {
             progress.finish_and_clear();
-            errln!("error: `{}`: {error}", source.name);
+            fail!("`{}`: {error}", source.name);
             return INPUT_ERRORS;
         }
     };
@@ -121,7 +121,7 @@ pub fn run(args: &TuneArgs) -> u8 {
         ));
         if let Err(error) = write_atomically(&args.output, &tuner.best.text) {
             progress.finish_and_clear();
-            errln!("error: cannot write `{}`: {error}", args.output.display());
+            fail!("cannot write `{}`: {error}", args.output.display());
             return USAGE;
         }
     }
@@ -151,8 +151,8 @@ pub fn run(args: &TuneArgs) -> u8 {
             OK
         }
         Err(error) => {
-            errln!(
-                "error: cannot write the report to `{}`: {error}",
+            fail!(
+                "cannot write the report to `{}`: {error}",
                 report_dir.display()
             );
             USAGE
@@ -192,15 +192,15 @@ fn load_folders(folders: &[PathBuf]) -> Result<Vec<Scenario>, u8> {
     let mut paths = Vec::new();
     for folder in folders {
         let found = super::files::toml_files_in(folder).map_err(|error| {
-            errln!(
-                "error: cannot read the world folder `{}`: {error}",
+            fail!(
+                "cannot read the world folder `{}`: {error}",
                 folder.display()
             );
             USAGE
         })?;
         if found.is_empty() {
-            errln!(
-                "error: the world folder `{}` has no `*.toml` scenario",
+            fail!(
+                "the world folder `{}` has no `*.toml` scenario",
                 folder.display()
             );
             return Err(USAGE);
