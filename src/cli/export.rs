@@ -4,7 +4,7 @@ use super::files::{load_with, parse_profile};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::export::c;
 use crate::interchange::profile::Profile;
-use crate::interchange::{fcl, fll_export};
+use crate::interchange::{fcl, fll};
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -46,8 +46,8 @@ pub fn run(args: &ExportArgs) -> u8 {
     };
     let written = match args.to {
         Format::C => return run_c(args, &tables),
-        Format::Fll => fll_export::export(&controller),
-        Format::Fcl => fcl::export(&controller),
+        Format::Fll => fll::write(&controller),
+        Format::Fcl => fcl::write(&controller),
     };
     match written {
         Ok(text) => emit(args.output.as_deref(), &text, None),

@@ -17,7 +17,7 @@
 use super::fuzzylite_examples::{agrees, engines, name, pyfuzzylite_outputs, reference_rows};
 use bbfm::engine::Engine;
 use bbfm::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
-use bbfm::interchange::{fll, fll_export};
+use bbfm::interchange::fll;
 use bbfm::ir::{Antecedent, Controller, Fusion};
 use std::path::Path;
 
@@ -192,7 +192,7 @@ fn merge(variants: &[&Variant]) -> Controller {
 /// pyfuzzylite's outputs for each variant of the batch, row by row.
 fn pyfuzzylite_batch(variants: &[&Variant], file: &Path) -> Vec<Vec<Vec<f64>>> {
     let merged = merge(variants);
-    let text = fll_export::export(&merged).unwrap_or_else(|p| panic!("the batch exports: {p:?}"));
+    let text = fll::write(&merged).unwrap_or_else(|p| panic!("the batch exports: {p:?}"));
     std::fs::write(file, text).expect("the batch is written");
     let rows: Vec<Vec<f64>> = (0..ROWS)
         .map(|i| variants.iter().flat_map(|v| v.rows[i].clone()).collect())

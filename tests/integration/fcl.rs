@@ -51,7 +51,7 @@ fn round_trip(fll: &Path, stale: bool) -> Outcome {
     if let Some(error) = analysis.diagnostics.iter().find(|d| d.is_error()) {
         return Outcome::Skipped(format!("FLL import: {} {}", error.code, error.message));
     }
-    let exported = match fcl::export(&analysis.controller) {
+    let exported = match fcl::write(&analysis.controller) {
         Ok(text) => text,
         Err(reasons) => {
             return Outcome::Skipped(format!(
@@ -216,7 +216,7 @@ fn the_good_fixtures_import_clean_and_survive_export() {
             "{}",
             bbfm::render::render(&file, &diagnostics)
         );
-        let exported = fcl::export(&controller).unwrap_or_else(|e| panic!("{}: {e:?}", file.name));
+        let exported = fcl::write(&controller).unwrap_or_else(|e| panic!("{}: {e:?}", file.name));
         let (again, diagnostics) = analyse(&SourceFile::new("exported.fcl", exported.clone()));
         assert!(
             diagnostics.is_empty(),
@@ -334,7 +334,7 @@ fn a_point_list_tipper_decides_as_the_same_tipper_in_shapes() {
 #[test]
 fn what_fcl_cannot_say_is_named_by_the_exporter() {
     let (controller, _) = super::common::build("rules/bbfm.bbfm");
-    let errors = fcl::export(&controller).expect_err("a lexicographic controller");
+    let errors = fcl::write(&controller).expect_err("a lexicographic controller");
     insta::assert_snapshot!(errors.join("\n"));
 }
 

@@ -220,7 +220,7 @@ fn matlab_rules(text: &str) -> Vec<MatlabRule> {
 
 /// MATLAB's Mamdani evalfis as its documentation describes it, on the
 /// imported membership functions (their formulas are tested against
-/// MATLAB's by hand in `interchange::fis::shape`).
+/// MATLAB's by hand in `interchange::fis::shapes`).
 fn matlab_evalfis(
     controller: &Controller,
     rules: &[MatlabRule],

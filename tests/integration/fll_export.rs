@@ -8,7 +8,7 @@ use super::common::build;
 use super::fuzzylite_examples::{engines, name, reference_rows};
 use bbfm::engine::Engine;
 use bbfm::frontend::{Format, analyse_as};
-use bbfm::interchange::{fll, fll_export};
+use bbfm::interchange::fll;
 use bbfm::source::SourceFile;
 
 /// The engines that round-trip today; fewer is a regression.
@@ -51,7 +51,7 @@ fn exported_engines_decide_bit_for_bit_as_imported() {
             );
             continue;
         }
-        let exported = match fll_export::export(&analysis.controller) {
+        let exported = match fll::write(&analysis.controller) {
             Ok(exported) => exported,
             Err(problems) => {
                 if REFUSED.contains(&name.as_str()) {
@@ -106,7 +106,7 @@ fn exported_engines_decide_bit_for_bit_as_imported() {
 #[test]
 fn the_paper_controller_is_refused_naming_the_lexicographic_fusion() {
     let (controller, _) = build("rules/bbfm.bbfm");
-    let problems = fll_export::export(&controller).expect_err("not expressible in FLL");
+    let problems = fll::write(&controller).expect_err("not expressible in FLL");
     assert!(
         problems
             .iter()

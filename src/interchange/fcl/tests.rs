@@ -1,5 +1,5 @@
 use super::*;
-use crate::ir::Antecedent;
+use crate::ir::{Antecedent, Fusion};
 
 /// fuzzylite's dialect, as its `FclExporter` writes an engine.
 const DIMMER: &str = "//Code automatically generated with fuzzylite 6.0.

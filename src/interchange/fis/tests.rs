@@ -1,7 +1,7 @@
 use super::*;
 use crate::diagnostic::Severity;
 use crate::fuzzy::{Defuzzifier, SNorm, TNorm};
-use crate::ir::Antecedent;
+use crate::ir::{Antecedent, Fusion};
 use crate::membership::Shape;
 
 const DIMMER: &str = "[System]

@@ -1,6 +1,6 @@
 //! `[InputN]` and `[OutputN]` sections: name, range and membership functions.
 
-use super::shape::{self, MfError};
+use super::shapes::{self, MfError};
 use super::text::{self, Piece, Section};
 use super::{Declared, Importer, duplicate, unsupported};
 use crate::diagnostic::{Diagnostic, Problem};
@@ -124,9 +124,9 @@ impl<'a> Importer<'a> {
             }
         };
         let values: Vec<f64> = parameters.iter().map(|p| p.0).collect();
-        let construct = match shape::shape(kind.text, &values) {
+        let construct = match shapes::shape(kind.text, &values) {
             Ok(shape) => {
-                let written = shape::written_position(kind.text, values.len());
+                let written = shapes::written_position(kind.text, values.len());
                 let term = Term {
                     name: name.text.to_string(),
                     shape,

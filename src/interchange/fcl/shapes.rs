@@ -13,7 +13,8 @@
 //!   (jFuzzyLogic's own `toStringFcl` writes `GBELL mean a b`, which its
 //!   parser would read as `a b mean`; bbfm follows the parser.)
 //! - fuzzylite's class names (exact case, as its `FclExporter` writes them:
-//!   `Triangle 0 1 2`), with fuzzylite's parameter orders (`fll_shape`);
+//!   `Triangle 0 1 2`), with fuzzylite's parameter orders
+//!   (`interchange::fuzzylite_terms`);
 //!   `Cosine` is fuzzylite's (centre, width), not jFuzzyLogic's `COSINE`.
 //!   fuzzylite's Takagi-Sugeno `Linear c1 ... cn [k]` (one coefficient per
 //!   input, then the constant, 0 when left out) is read as in FLL.
@@ -26,7 +27,7 @@
 
 use super::lex::{Kind, Token};
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::interchange::fll_shape::{self, TermError};
+use crate::interchange::fuzzylite_terms::{self, TermError};
 use crate::membership::Shape;
 use crate::source::Span;
 
@@ -81,7 +82,7 @@ pub fn parse(definition: &[Token], whole: Span, inputs: usize) -> Result<ParsedS
     let linear = first.text == "Linear";
     if !jfuzzylogic_keyword
         && !linear
-        && fll_shape::shape(first.text, &[]) == Err(TermError::Unsupported)
+        && fuzzylite_terms::shape(first.text, &[]) == Err(TermError::Unsupported)
     {
         return Err(unsupported(
             format!("the term shape `{}`", first.text),
@@ -222,8 +223,8 @@ fn dsigm(p: &[f64], whole: Span) -> Result<Shape, Diagnostic> {
 
 fn fuzzylite(name: &Token, p: &[f64], whole: Span, inputs: usize) -> Result<Shape, Diagnostic> {
     let shape = match name.text {
-        "Linear" => fll_shape::linear(p, inputs),
-        _ => fll_shape::shape(name.text, p),
+        "Linear" => fuzzylite_terms::linear(p, inputs),
+        _ => fuzzylite_terms::shape(name.text, p),
     };
     shape.map_err(|error| match error {
         TermError::Unsupported => unsupported(format!("the term shape `{}`", name.text), name.span),

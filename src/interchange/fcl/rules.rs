@@ -16,15 +16,13 @@
 use super::lex::{Kind, Token};
 use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::fuzzy::{Hedge, Vocabulary};
+use crate::interchange::build;
 use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
 /// A parsed rule, and a warning if its `AND`/`OR` mix reads differently elsewhere.
 pub struct ParsedRule {
-    pub antecedent: Antecedent,
-    pub consequents: Vec<Consequent>,
-    pub weight: f64,
-    pub weight_span: Span,
+    pub rule: build::ParsedRule,
     pub warning: Option<Diagnostic>,
 }
 
@@ -70,10 +68,12 @@ pub fn parse(
         warning
     });
     Ok(ParsedRule {
-        antecedent,
-        consequents,
-        weight,
-        weight_span,
+        rule: build::ParsedRule {
+            antecedent,
+            consequents,
+            weight,
+            weight_span,
+        },
         warning,
     })
 }
@@ -236,7 +236,7 @@ impl<'a> Parser<'_, 'a> {
                 None => break token,
             }
         };
-        let mut condition = if term.is("any") {
+        let condition = if term.is("any") {
             // fuzzylite's `any` is 1 whatever the input: an empty conjunction.
             Antecedent::And(Vec::new())
         } else {
@@ -247,13 +247,7 @@ impl<'a> Parser<'_, 'a> {
                 .ok_or_else(|| unknown_term(variable, term))?;
             Antecedent::Is { input, term: index }
         };
-        for h in hedges.into_iter().rev() {
-            condition = match h {
-                None => Antecedent::Not(Box::new(condition)),
-                Some(h) => Antecedent::Hedged(h, Box::new(condition)),
-            };
-        }
-        Ok(condition)
+        Ok(build::hedged(condition, hedges))
     }
 
     /// `z IS c`, or `(z IS c)`.

@@ -11,15 +11,15 @@
 //! bbfm's singleton shape, a sampled output not at 1000 midpoints (FCL has
 //! no resolution; bbfm and pyfuzzylite read 1000), names FCL cannot write.
 
+use super::DEFAULT_RESOLUTION;
 use crate::fuzzy::{Vocabulary, WeightedType};
+use crate::interchange::fuzzylite_terms;
 use crate::ir::{Antecedent, Controller, Fusion, Term, Variable};
 use crate::membership::Shape;
 use std::fmt::Write;
 
-use super::DEFAULT_RESOLUTION;
-
 /// The FCL text of `controller`, or one message per construct FCL cannot express.
-pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
+pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
     let mut errors = Vec::new();
     let mut fcl = String::from("FUNCTION_BLOCK bbfm\n\n");
     let settings = match &controller.fusion {
@@ -206,52 +206,19 @@ fn terms(variable: &Variable, role: &str, fcl: &mut String, errors: &mut Vec<Str
 
 /// fuzzylite's class name and parameters for the term's shape.
 fn shape(term: &Term) -> Result<String, String> {
-    let (class, parameters): (&str, Vec<f64>) = match term.shape {
-        Shape::Singleton { .. } => {
-            return Err("bbfm's singleton shape (fuzzylite has no singleton term)".into());
-        }
-        // IEC's point list, which fuzzylite's exporter writes for its Discrete.
-        Shape::Discrete { ref points } => {
-            let points: Vec<String> = points
-                .iter()
-                .map(|&(x, y)| format!("({}, {})", number(x), number(y)))
-                .collect();
-            return Ok(points.join(" "));
-        }
-        // fuzzylite's orders (`fll_shape`) where they differ from bbfm's.
-        Shape::Sigmoid { slope, inflection } => ("Sigmoid", vec![inflection, slope]),
-        ref other => (fuzzylite_class(other), other.parameters()),
+    // IEC's point list, which fuzzylite's exporter writes for its Discrete.
+    if let Shape::Discrete { ref points } = term.shape {
+        let points: Vec<String> = points
+            .iter()
+            .map(|&(x, y)| format!("({}, {})", number(x), number(y)))
+            .collect();
+        return Ok(points.join(" "));
+    }
+    let Some((class, parameters)) = fuzzylite_terms::written(&term.shape) else {
+        return Err("bbfm's singleton shape (fuzzylite has no singleton term)".into());
     };
     let parameters: Vec<String> = parameters.into_iter().map(number).collect();
     Ok(format!("{class} {}", parameters.join(" ")))
-}
-
-fn fuzzylite_class(shape: &Shape) -> &'static str {
-    match shape {
-        Shape::Gaussian { .. } => "Gaussian",
-        Shape::Sigmoid { .. } => "Sigmoid",
-        Shape::Triangle { .. } => "Triangle",
-        Shape::Trapezoid { .. } => "Trapezoid",
-        Shape::ZShape { .. } => "ZShape",
-        Shape::SShape { .. } => "SShape",
-        Shape::Singleton { .. } => "Singleton",
-        Shape::Rectangle { .. } => "Rectangle",
-        Shape::GaussianProduct { .. } => "GaussianProduct",
-        Shape::Bell { .. } => "Bell",
-        Shape::SigmoidDifference { .. } => "SigmoidDifference",
-        Shape::SigmoidProduct { .. } => "SigmoidProduct",
-        Shape::PiShape { .. } => "PiShape",
-        Shape::Ramp { .. } => "Ramp",
-        Shape::Cosine { .. } => "Cosine",
-        Shape::Concave { .. } => "Concave",
-        Shape::Spike { .. } => "Spike",
-        Shape::Binary { .. } => "Binary",
-        Shape::Constant { .. } => "Constant",
-        Shape::Discrete { .. } => "Discrete",
-        Shape::SemiEllipse { .. } => "SemiEllipse",
-        Shape::Arc { .. } => "Arc",
-        Shape::Linear { .. } => "Linear",
-    }
 }
 
 /// The condition in fuzzylite's rule syntax; `nested` brackets a compound.
@@ -378,7 +345,7 @@ END_RULEBLOCK
     fn compound_parts_are_bracketed_and_settings_written() {
         let (controller, diagnostics) = import(ENGINE);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
-        let fcl = export(&controller).expect("exportable");
+        let fcl = write(&controller).expect("exportable");
         for line in [
             "  TERM t := (0, 0) (1, 1);",
             "  TERM u := Sigmoid 0.5 4;",
@@ -416,7 +383,7 @@ RULEBLOCK r RULE 1 : IF a IS t THEN y IS c; RULE 2 : IF a IS NOT t THEN y IS l; 
 ";
         let (mut controller, diagnostics) = import(text);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
-        let fcl = export(&controller).expect("exportable");
+        let fcl = write(&controller).expect("exportable");
         for line in [
             "  TERM c := Constant 0.5;",
             "  TERM l := Linear 2 1;",
@@ -430,12 +397,12 @@ RULEBLOCK r RULE 1 : IF a IS t THEN y IS c; RULE 2 : IF a IS NOT t THEN y IS l; 
         };
         // Constant and Linear terms imply Takagi-Sugeno, never Tsukamoto.
         outputs[0].weighted = WeightedType::TakagiSugeno;
-        assert!(export(&controller).is_ok());
+        assert!(write(&controller).is_ok());
         let Fusion::Aggregate { outputs, .. } = &mut controller.fusion else {
             panic!("an aggregate fusion");
         };
         outputs[0].weighted = WeightedType::Tsukamoto;
-        let errors = export(&controller).expect_err("a type FCL cannot name");
+        let errors = write(&controller).expect_err("a type FCL cannot name");
         assert_eq!(
             errors,
             vec![
@@ -455,7 +422,7 @@ RULEBLOCK r RULE 1 : IF a IS t THEN y IS c; RULE 2 : IF a IS NOT t THEN y IS l; 
         let (controller, diagnostics) = import(&text);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
         assert_eq!(
-            export(&controller).expect_err("not exportable"),
+            write(&controller).expect_err("not exportable"),
             vec![
                 "input `b`, term `and`: the name `and` is an FCL keyword",
                 "rule block `r`, rule 1: `not` of a compound condition (fuzzylite negates terms only)",

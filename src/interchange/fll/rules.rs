@@ -9,6 +9,7 @@
 
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::{Hedge, Vocabulary};
+use crate::interchange::build;
 use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
@@ -25,14 +26,11 @@ pub struct Names<'a> {
     pub outputs: &'a [Variable],
 }
 
-/// A parsed rule.
+/// A parsed rule and the hedges of its conclusions.
 pub struct ParsedRule {
-    pub antecedent: Antecedent,
-    pub consequents: Vec<Consequent>,
+    pub rule: build::ParsedRule,
     /// Per consequent, its hedges in the order they apply.
     pub conclusion_hedges: Vec<Vec<Hedge>>,
-    pub weight: f64,
-    pub weight_span: Span,
 }
 
 /// Parses the rule text `text`, which starts at byte `offset` of the file.
@@ -66,11 +64,13 @@ pub fn parse(text: &str, offset: usize, names: &Names) -> Result<ParsedRule, Dia
         return Err(syntax("the end of the rule", token));
     }
     Ok(ParsedRule {
-        antecedent,
-        consequents,
+        rule: build::ParsedRule {
+            antecedent,
+            consequents,
+            weight,
+            weight_span,
+        },
         conclusion_hedges,
-        weight,
-        weight_span,
     })
 }
 
@@ -226,7 +226,7 @@ impl<'a> Parser<'a, '_> {
                 hedges.push(h);
                 continue;
             }
-            let mut condition = if token.text == "any" {
+            let condition = if token.text == "any" {
                 // fuzzylite's `any` is 1 whatever the input: an empty conjunction.
                 Antecedent::And(Vec::new())
             } else {
@@ -240,13 +240,7 @@ impl<'a> Parser<'a, '_> {
                     Place::Output(output) => Antecedent::OutputIs { output, term },
                 }
             };
-            for h in hedges.into_iter().rev() {
-                condition = match h {
-                    None => Antecedent::Not(Box::new(condition)),
-                    Some(h) => Antecedent::Hedged(h, Box::new(condition)),
-                };
-            }
-            return Ok(condition);
+            return Ok(build::hedged(condition, hedges));
         }
     }
 

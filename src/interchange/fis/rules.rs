@@ -10,17 +10,8 @@
 use super::text::{Piece, number};
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::Hedge;
+use crate::interchange::build::ParsedRule;
 use crate::ir::{Antecedent, Consequent, Variable};
-use crate::source::Span;
-
-/// A parsed rule.
-#[derive(Debug, PartialEq)]
-pub struct FisRule {
-    pub antecedent: Antecedent,
-    pub consequents: Vec<Consequent>,
-    pub weight: f64,
-    pub weight_span: Span,
-}
 
 /// What a rule's indices refer to: each variable and how many MFs it has.
 pub struct Variables<'a> {
@@ -31,7 +22,7 @@ pub struct Variables<'a> {
 const SHAPE: &str = "a rule `inputs, outputs (weight) : connective`";
 
 /// Parses one rule line; every error of the line, if any.
-pub fn parse(line: Piece, variables: &Variables) -> Result<FisRule, Vec<Diagnostic>> {
+pub fn parse(line: Piece, variables: &Variables) -> Result<ParsedRule, Vec<Diagnostic>> {
     let (inputs, rest) = line
         .split_once(',')
         .ok_or_else(|| vec![line.expected(SHAPE)])?;
@@ -86,7 +77,7 @@ pub fn parse(line: Piece, variables: &Variables) -> Result<FisRule, Vec<Diagnost
         (_, true) => Antecedent::And(parts),
         (_, false) => Antecedent::Or(parts),
     };
-    Ok(FisRule {
+    Ok(ParsedRule {
         antecedent,
         consequents,
         weight,
@@ -242,6 +233,7 @@ mod tests {
     use super::*;
     use crate::ir::Term;
     use crate::membership::Shape;
+    use crate::source::Span;
 
     fn variable(name: &str, terms: usize) -> Variable {
         Variable {
@@ -266,7 +258,7 @@ mod tests {
         }
     }
 
-    fn rule(text: &str) -> Result<FisRule, Vec<Diagnostic>> {
+    fn rule(text: &str) -> Result<ParsedRule, Vec<Diagnostic>> {
         let inputs = [variable("a", 3), variable("b", 2)];
         let outputs = [variable("u", 3), variable("v", 2)];
         parse(

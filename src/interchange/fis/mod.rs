@@ -9,7 +9,7 @@
 //! errors come out in one run.
 //!
 //! A Takagi-Sugeno FIS (`Type='sugeno'`) is the same rule base with
-//! `constant` and `linear` outputs (`shape`, placed by `sugeno`) under
+//! `constant` and `linear` outputs (`shapes`, placed by `sugeno`) under
 //! bbfm's weighted defuzzifiers, without samples (`output`). MATLAB's
 //! Sugeno output is `sum_i w_i z_i / sum_i w_i` (`wtaver`) or
 //! `sum_i w_i z_i` (`wtsum`) over the rules i, w_i the rule's firing
@@ -27,14 +27,15 @@
 
 mod methods;
 mod output;
-mod rule;
-mod shape;
+mod rules;
+mod shapes;
 mod sugeno;
 mod text;
 mod variable;
 
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::ir::{Behaviour, Controller, Fusion, IR_VERSION, Operators, Rule, Variable};
+use crate::interchange::build;
+use crate::ir::{Controller, Operators, Variable};
 use crate::source::Span;
 use text::{Header, Piece, Section};
 
@@ -203,51 +204,23 @@ impl<'a> Importer<'a> {
         }
         self.distinct_names(&inputs, &outputs);
         let settings = self.outputs_settings(kind, defuzzifier, &outputs);
-        let variables = rule::Variables {
+        let variables = rules::Variables {
             inputs: &inputs,
             outputs: &outputs,
         };
         let mut rules = Vec::new();
         for line in &self.rules {
-            match rule::parse(*line, &variables) {
-                Ok(parsed) => rules.push(Rule {
-                    label: format!("#{}", rules.len() + 1),
-                    antecedent: parsed.antecedent,
-                    consequents: parsed.consequents,
-                    weight: parsed.weight,
-                    allow: Vec::new(),
-                    span: line.span,
-                    weight_span: parsed.weight_span,
-                }),
+            match rules::parse(*line, &variables) {
+                Ok(parsed) => {
+                    let label = format!("#{}", rules.len() + 1);
+                    rules.push(parsed.labelled(label, line.span));
+                }
                 Err(errors) => self.diagnostics.extend(errors),
             }
         }
         let span = self.rules_title.map(|t| t.span).unwrap_or_default();
-        let behaviour = Behaviour {
-            name: "rules".into(),
-            threshold: 0.0,
-            operators,
-            rules,
-            // An imported FIS is judged by MATLAB's rules, not bbfm's coverage lint.
-            partial: true,
-            allow: Vec::new(),
-            span,
-            threshold_span: span,
-        };
-        let controller = Controller {
-            version: IR_VERSION,
-            inputs,
-            outputs,
-            fusion: Fusion::Aggregate {
-                behaviours: vec![0],
-                outputs: settings,
-                hedged_conclusions: Vec::new(),
-            },
-            behaviours: vec![behaviour],
-            alternatives: Vec::new(),
-            selected: None,
-            tuning: Default::default(),
-        };
+        let behaviour = build::behaviour("rules".into(), operators, rules, span);
+        let controller = build::controller(inputs, outputs, vec![behaviour], settings, Vec::new());
         (controller, self.diagnostics)
     }
 

@@ -11,13 +11,13 @@
 //! conditions FLL has no words for, names FLL cannot spell. Rule labels and
 //! lint settings are not part of a fuzzylite engine and are not written.
 
-use crate::fuzzy::{Defuzzifier, Hedge, SNorm, Vocabulary};
+use crate::fuzzy::{Hedge, SNorm, Vocabulary};
+use crate::interchange::fuzzylite_terms;
 use crate::ir::{AggregateOutput, Antecedent, Behaviour, Controller, Fusion, Rule, Variable};
-use crate::membership::Shape;
 use std::fmt::Write;
 
 /// Writes `controller` as an FLL engine, or lists every construct FLL cannot express.
-pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
+pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
     let mut writer = Writer {
         out: String::new(),
         problems: Vec::new(),
@@ -176,19 +176,19 @@ impl Writer {
         if weighted {
             self.line(&format!(
                 "  defuzzifier: {} {}",
-                defuzzifier(setting.defuzzifier),
+                setting.defuzzifier.fuzzylite_name(),
                 setting.weighted.fuzzylite_name()
             ));
         } else if setting.resolution.is_none() && resolution == crate::ir::DEFAULT_MIDPOINTS {
             // fuzzylite's default, as the file left it.
             self.line(&format!(
                 "  defuzzifier: {}",
-                defuzzifier(setting.defuzzifier)
+                setting.defuzzifier.fuzzylite_name()
             ));
         } else {
             self.line(&format!(
                 "  defuzzifier: {} {resolution}",
-                defuzzifier(setting.defuzzifier)
+                setting.defuzzifier.fuzzylite_name()
             ));
         }
         if setting.activation_threshold.is_some() || setting.tolerance != 0.0 {
@@ -205,7 +205,7 @@ impl Writer {
 
     fn terms(&mut self, variable: &Variable) {
         for term in &variable.terms {
-            match shape(&term.shape) {
+            match fuzzylite_terms::written(&term.shape) {
                 Some((kind, parameters)) => {
                     let mut line = format!("  term: {} {kind}", term.name);
                     for p in parameters {
@@ -395,75 +395,11 @@ fn proposition(
     }
 }
 
-fn defuzzifier(d: Defuzzifier) -> &'static str {
-    match d {
-        Defuzzifier::Centroid => "Centroid",
-        Defuzzifier::Bisector => "Bisector",
-        Defuzzifier::MeanOfMaximum => "MeanOfMaximum",
-        Defuzzifier::SmallestOfMaximum => "SmallestOfMaximum",
-        Defuzzifier::LargestOfMaximum => "LargestOfMaximum",
-        Defuzzifier::WeightedAverage => "WeightedAverage",
-        Defuzzifier::WeightedSum => "WeightedSum",
-    }
-}
-
-/// fuzzylite's name and parameter order of a shape (`fll_shape`'s inverse);
-/// `None` for a shape FLL has not.
-fn shape(shape: &Shape) -> Option<(&'static str, Vec<f64>)> {
-    Some(match *shape {
-        Shape::Constant { value } => ("Constant", vec![value]),
-        Shape::Rectangle { start, end } => ("Rectangle", vec![start, end]),
-        Shape::Gaussian { center, sigma } => ("Gaussian", vec![center, sigma]),
-        Shape::Sigmoid { slope, inflection } => ("Sigmoid", vec![inflection, slope]),
-        Shape::SShape { start, end } => ("SShape", vec![start, end]),
-        Shape::ZShape { start, end } => ("ZShape", vec![start, end]),
-        Shape::Ramp { start, end } => ("Ramp", vec![start, end]),
-        Shape::Cosine { center, width } => ("Cosine", vec![center, width]),
-        Shape::Concave { inflection, end } => ("Concave", vec![inflection, end]),
-        Shape::Spike { center, width } => ("Spike", vec![center, width]),
-        Shape::Binary { start, direction } => ("Binary", vec![start, direction]),
-        Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
-        Shape::Bell {
-            center,
-            width,
-            slope,
-        } => ("Bell", vec![center, width, slope]),
-        Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
-        Shape::GaussianProduct {
-            center_a,
-            sigma_a,
-            center_b,
-            sigma_b,
-        } => (
-            "GaussianProduct",
-            vec![center_a, sigma_a, center_b, sigma_b],
-        ),
-        Shape::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidDifference", vec![left, rising, falling, right]),
-        Shape::SigmoidProduct {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidProduct", vec![left, rising, falling, right]),
-        Shape::PiShape { a, b, c, d } => ("PiShape", vec![a, b, c, d]),
-        Shape::Discrete { .. } => ("Discrete", shape.parameters()),
-        Shape::SemiEllipse { start, end } => ("SemiEllipse", vec![start, end]),
-        Shape::Arc { start, end } => ("Arc", vec![start, end]),
-        Shape::Linear { .. } => ("Linear", shape.parameters()),
-        // fuzzylite has no singleton membership function.
-        Shape::Singleton { .. } => return None,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::interchange::fll;
+    use crate::membership::Shape;
 
     const ENGINE: &str = "Engine: e
 InputVariable: a
@@ -499,12 +435,12 @@ RuleBlock: second
     fn an_imported_engine_reads_back_the_same() {
         let (controller, diagnostics) = fll::import(ENGINE);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
-        let text = export(&controller).expect("exportable");
+        let text = write(&controller).expect("exportable");
         let (again, diagnostics) = fll::import(&text);
         assert!(diagnostics.is_empty(), "{text}\n{diagnostics:?}");
         assert_eq!(json(&again), json(&controller), "{text}");
         // Export is a fixed point from then on.
-        assert_eq!(export(&again).expect("exportable"), text);
+        assert_eq!(write(&again).expect("exportable"), text);
     }
 
     #[test]
@@ -531,7 +467,7 @@ RuleBlock: second
         controller.inputs[0].terms[0].shape = Shape::Singleton { at: 0.0 };
         controller.inputs[1].name = "b c".into();
         controller.behaviours[1].rules[0].antecedent = Antecedent::Or(Vec::new());
-        let problems = export(&controller).expect_err("not exportable");
+        let problems = write(&controller).expect_err("not exportable");
         assert_eq!(
             problems,
             vec![

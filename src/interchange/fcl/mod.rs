@@ -14,7 +14,7 @@
 //!   `RANGE := (min .. max);` (jFuzzyLogic).
 //! - `FUZZIFY name` ... `END_FUZZIFY`: `TERM t := DEFINITION;`,
 //!   `RANGE := (min .. max);` (fuzzylite), `ENABLED : TRUE;`. The term forms
-//!   are in `fcl_shape`.
+//!   are in `shapes`.
 //! - `DEFUZZIFY name` ... `END_DEFUZZIFY`: terms, `RANGE`, `METHOD : COG |
 //!   COA | LM | RM | MM | COGS | COGSS` (or fuzzylite's class names
 //!   `Centroid`, `Bisector`, `SmallestOfMaximum`, `LargestOfMaximum`,
@@ -24,8 +24,8 @@
 //! - `RULEBLOCK [name]` ... `END_RULEBLOCK`: `AND : ...`, `OR : ...`,
 //!   `ACT : ...`, `ACCU : ...` (IEC and jFuzzyLogic put it here: it sets the
 //!   aggregation of every output the block concludes on), `ENABLED : TRUE`,
-//!   `RULE label : IF ... THEN ... [WITH w];` (`fcl_rule`).
-//! - Norms: `fcl_names`. Comments: `(* *)`, `/* */`, `//` and fuzzylite's `#`.
+//!   `RULE label : IF ... THEN ... [WITH w];` (`rules`).
+//! - Norms: `names`. Comments: `(* *)`, `/* */`, `//` and fuzzylite's `#`.
 //!   Keywords ignore case, names do not. `;` may be left out at the end of
 //!   a line, as fuzzylite writes rules.
 //!
@@ -73,35 +73,28 @@
 //! - Point lists hold the first and last y outside the points and
 //!   interpolate linearly between (IEC, jFuzzyLogic's
 //!   `MembershipFunctionPieceWiseLinear`, fuzzylite's `Discrete`).
-//! - Precedence: `AND` binds tighter than `OR` (fuzzylite); see `fcl_rule`.
+//! - Precedence: `AND` binds tighter than `OR` (fuzzylite); see `rules`.
 
 // A statement fails at most once, so a large error costs nothing worth boxing.
 #![allow(clippy::result_large_err)]
 
-#[path = "fcl_export.rs"]
-mod exporter;
-#[path = "fcl_lex.rs"]
 mod lex;
-#[path = "fcl_names.rs"]
 mod names;
-#[path = "fcl_rule.rs"]
-mod rule;
-#[path = "fcl_setting.rs"]
-mod setting;
-#[path = "fcl_shape.rs"]
-mod shape;
+mod rules;
+mod settings;
+mod shapes;
+mod write;
 
-pub use exporter::export;
+pub use write::write;
 
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
-use crate::ir::{
-    AggregateOutput, Behaviour, Controller, Fusion, IR_VERSION, Operators, Rule, Term, Variable,
-};
+use crate::interchange::build;
+use crate::ir::{AggregateOutput, Behaviour, Controller, Operators, Term, Variable};
 use crate::source::Span;
 use lex::{Kind, Statement, Token};
 use names::Method;
-use setting::syntax;
+use settings::syntax;
 
 /// The output resolution: pyfuzzylite's default, as for FLL.
 pub const DEFAULT_RESOLUTION: usize = super::fll::DEFAULT_RESOLUTION;
@@ -369,7 +362,7 @@ impl<'a> Importer<'a> {
     fn declaration(&mut self, output: bool, statement: &Statement<'a>) {
         let head = statement.head();
         if head.is("RANGE") {
-            let Some((min, max)) = self.report(setting::range(statement)) else {
+            let Some((min, max)) = self.report(settings::range(statement)) else {
                 return;
             };
             let last = if output {
@@ -393,7 +386,7 @@ impl<'a> Importer<'a> {
         if head.kind != Kind::Word {
             return self.error(syntax("a variable name", &head.found(), head.span));
         }
-        let Some(kind) = self.report(setting::keyed_word(statement, "a type")) else {
+        let Some(kind) = self.report(settings::keyed_word(statement, "a type")) else {
             return;
         };
         if !kind.is("REAL") {
@@ -453,7 +446,7 @@ impl<'a> Importer<'a> {
         if head.is("TERM") {
             self.term(output, index, statement);
         } else if head.is("RANGE") {
-            if let Some((min, max)) = self.report(setting::range(statement))
+            if let Some((min, max)) = self.report(settings::range(statement))
                 && let Some(index) = index
             {
                 let variable = if output {
@@ -473,7 +466,7 @@ impl<'a> Importer<'a> {
     }
 
     fn enabled(&mut self, statement: &Statement) {
-        if self.report(setting::enabled(statement)) == Some(false) {
+        if self.report(settings::enabled(statement)) == Some(false) {
             self.unsupported("a disabled variable or rule block".into(), statement.span());
         }
     }
@@ -491,7 +484,7 @@ impl<'a> Importer<'a> {
         }
         let head = statement.head();
         if head.is("METHOD") {
-            let Some(word) = self.report(setting::keyed_word(statement, "a method")) else {
+            let Some(word) = self.report(settings::keyed_word(statement, "a method")) else {
                 return;
             };
             match names::method(word.text) {
@@ -519,7 +512,7 @@ impl<'a> Importer<'a> {
                 settings.aggregation_from = Some(span);
             }
         } else if head.is("DEFAULT") {
-            let Some((value, keep)) = self.report(setting::default(statement)) else {
+            let Some((value, keep)) = self.report(settings::default(statement)) else {
                 return;
             };
             if let Some(s) = self.settings_of(output) {
@@ -528,7 +521,7 @@ impl<'a> Importer<'a> {
                 s.setting.lock_previous |= keep;
             }
         } else if head.is("LOCK") {
-            let Some((previous, range)) = self.report(setting::lock(statement)) else {
+            let Some((previous, range)) = self.report(settings::lock(statement)) else {
                 return;
             };
             if let Some(s) = self.settings_of(output) {
@@ -546,7 +539,7 @@ impl<'a> Importer<'a> {
 
     /// `ACCU : NAME`: its s-norm, `None` after an error or for `NONE`.
     fn accumulation(&mut self, statement: &Statement) -> Option<SNorm> {
-        let word = self.report(setting::keyed_word(statement, "an accumulation"))?;
+        let word = self.report(settings::keyed_word(statement, "an accumulation"))?;
         if word.is("NONE") {
             return None;
         }
@@ -558,13 +551,13 @@ impl<'a> Importer<'a> {
     }
 
     fn term(&mut self, output: bool, index: Option<usize>, statement: &Statement) {
-        let Some(name) = self.report(setting::token(statement, 1, "a term name")) else {
+        let Some(name) = self.report(settings::token(statement, 1, "a term name")) else {
             return;
         };
         if name.kind != Kind::Word {
             return self.error(syntax("a term name", &name.found(), name.span));
         }
-        if self.report(setting::symbol(statement, 2, ":=")).is_none() {
+        if self.report(settings::symbol(statement, 2, ":=")).is_none() {
             return;
         }
         let definition = &statement.tokens[3..];
@@ -572,7 +565,7 @@ impl<'a> Importer<'a> {
             (Some(first), Some(last)) => Span::new(first.span.start, last.span.end),
             _ => Span::new(statement.span().end, statement.span().end),
         };
-        let Some(parsed) = self.report(shape::parse(definition, whole, self.inputs.len())) else {
+        let Some(parsed) = self.report(shapes::parse(definition, whole, self.inputs.len())) else {
             return;
         };
         let Some(index) = index else {
@@ -624,7 +617,7 @@ impl<'a> Importer<'a> {
         if !(is_and || head.is("OR") || head.is("ACT")) {
             return self.unsupported(format!("`{}` in `RULEBLOCK`", head.text), head.span);
         }
-        let Some(word) = self.report(setting::keyed_word(&statement, "an operator")) else {
+        let Some(word) = self.report(settings::keyed_word(&statement, "an operator")) else {
             return;
         };
         if word.is("NONE") {
@@ -703,20 +696,13 @@ impl<'a> Importer<'a> {
                 settings.setting.aggregation = SNorm::UnboundedSum;
             }
         }
-        let controller = Controller {
-            version: IR_VERSION,
-            inputs: self.inputs,
-            outputs: self.outputs,
-            fusion: Fusion::Aggregate {
-                behaviours: (0..behaviours.len()).collect(),
-                outputs: self.settings.into_iter().map(|s| s.setting).collect(),
-                hedged_conclusions: Vec::new(),
-            },
+        let controller = build::controller(
+            self.inputs,
+            self.outputs,
             behaviours,
-            alternatives: Vec::new(),
-            selected: None,
-            tuning: Default::default(),
-        };
+            self.settings.into_iter().map(|s| s.setting).collect(),
+            Vec::new(),
+        );
         (controller, self.diagnostics)
     }
 
@@ -740,33 +726,16 @@ impl<'a> Importer<'a> {
                 continue;
             };
             let end = Span::new(statement.span().end, statement.span().end);
-            match rule::parse(body, end, &self.inputs, &self.outputs) {
+            match rules::parse(body, end, &self.inputs, &self.outputs) {
                 Ok(parsed) => {
                     self.diagnostics.extend(parsed.warning);
-                    rules.push(Rule {
-                        label: label.unwrap_or_else(|| format!("#{}", rules.len() + 1)),
-                        antecedent: parsed.antecedent,
-                        consequents: parsed.consequents,
-                        weight: parsed.weight,
-                        allow: Vec::new(),
-                        span: statement.span(),
-                        weight_span: parsed.weight_span,
-                    });
+                    let label = label.unwrap_or_else(|| format!("#{}", rules.len() + 1));
+                    rules.push(parsed.rule.labelled(label, statement.span()));
                 }
                 Err(diagnostic) => self.diagnostics.push(diagnostic),
             }
         }
-        Behaviour {
-            name: block.name.clone(),
-            threshold: 0.0,
-            operators,
-            rules,
-            // An imported engine is judged by its own tool's rules, not bbfm's coverage lint.
-            partial: true,
-            allow: Vec::new(),
-            span: block.span,
-            threshold_span: block.span,
-        }
+        build::behaviour(block.name.clone(), operators, rules, block.span)
     }
 }
 

@@ -1,4 +1,6 @@
-//! fuzzylite term names and parameter orders -> bbfm shapes.
+//! fuzzylite's term classes and parameter orders <-> bbfm shapes: what an
+//! FLL `term:` line and an FCL `TERM` in fuzzylite's dialect say, read by
+//! `fll` and `fcl` and written by both their writers.
 
 use crate::membership::Shape;
 
@@ -145,6 +147,59 @@ pub fn linear(p: &[f64], inputs: usize) -> Result<Shape, TermError> {
     }
 }
 
+/// fuzzylite's class name and parameter order of a shape (`shape`'s
+/// inverse); `None` for a shape fuzzylite has not.
+pub fn written(shape: &Shape) -> Option<(&'static str, Vec<f64>)> {
+    Some(match *shape {
+        Shape::Constant { value } => ("Constant", vec![value]),
+        Shape::Rectangle { start, end } => ("Rectangle", vec![start, end]),
+        Shape::Gaussian { center, sigma } => ("Gaussian", vec![center, sigma]),
+        Shape::Sigmoid { slope, inflection } => ("Sigmoid", vec![inflection, slope]),
+        Shape::SShape { start, end } => ("SShape", vec![start, end]),
+        Shape::ZShape { start, end } => ("ZShape", vec![start, end]),
+        Shape::Ramp { start, end } => ("Ramp", vec![start, end]),
+        Shape::Cosine { center, width } => ("Cosine", vec![center, width]),
+        Shape::Concave { inflection, end } => ("Concave", vec![inflection, end]),
+        Shape::Spike { center, width } => ("Spike", vec![center, width]),
+        Shape::Binary { start, direction } => ("Binary", vec![start, direction]),
+        Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
+        Shape::Bell {
+            center,
+            width,
+            slope,
+        } => ("Bell", vec![center, width, slope]),
+        Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
+        Shape::GaussianProduct {
+            center_a,
+            sigma_a,
+            center_b,
+            sigma_b,
+        } => (
+            "GaussianProduct",
+            vec![center_a, sigma_a, center_b, sigma_b],
+        ),
+        Shape::SigmoidDifference {
+            left,
+            rising,
+            falling,
+            right,
+        } => ("SigmoidDifference", vec![left, rising, falling, right]),
+        Shape::SigmoidProduct {
+            left,
+            rising,
+            falling,
+            right,
+        } => ("SigmoidProduct", vec![left, rising, falling, right]),
+        Shape::PiShape { a, b, c, d } => ("PiShape", vec![a, b, c, d]),
+        Shape::Discrete { .. } => ("Discrete", shape.parameters()),
+        Shape::SemiEllipse { start, end } => ("SemiEllipse", vec![start, end]),
+        Shape::Arc { start, end } => ("Arc", vec![start, end]),
+        Shape::Linear { .. } => ("Linear", shape.parameters()),
+        // fuzzylite has no singleton membership function.
+        Shape::Singleton { .. } => return None,
+    })
+}
+
 /// `Discrete x1 y1 x2 y2 ... [height]`: pairs, with an odd last number the height.
 fn discrete(p: &[f64]) -> Result<Shape, TermError> {
     let pairs = &p[..p.len() - p.len() % 2];
@@ -203,5 +258,40 @@ mod tests {
         );
         assert_eq!(super::linear(&[1.0], 2), Err(TermError::Arity(3)));
         assert_eq!(super::linear(&[], 0), Ok(linear(&[], 0.0)));
+    }
+
+    #[test]
+    fn written_is_the_inverse_of_shape() {
+        let classes = [
+            ("Constant", 1),
+            ("Rectangle", 2),
+            ("Gaussian", 2),
+            ("Sigmoid", 2),
+            ("SShape", 2),
+            ("ZShape", 2),
+            ("Ramp", 2),
+            ("Cosine", 2),
+            ("Concave", 2),
+            ("Spike", 2),
+            ("Binary", 2),
+            ("SemiEllipse", 2),
+            ("Arc", 2),
+            ("Triangle", 3),
+            ("Bell", 3),
+            ("Trapezoid", 4),
+            ("GaussianProduct", 4),
+            ("SigmoidDifference", 4),
+            ("SigmoidProduct", 4),
+            ("PiShape", 4),
+            ("Discrete", 4),
+        ];
+        for (class, arity) in classes {
+            let p: Vec<f64> = (1..=arity).map(f64::from).collect();
+            let read = shape(class, &p).expect("a shape");
+            assert_eq!(written(&read), Some((class, p)), "{class}");
+        }
+        let read = linear(&[1.0, 2.0, 3.0], 2).expect("a linear term");
+        assert_eq!(written(&read), Some(("Linear", vec![1.0, 2.0, 3.0])));
+        assert_eq!(written(&Shape::Singleton { at: 0.0 }), None);
     }
 }

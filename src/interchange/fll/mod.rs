@@ -10,15 +10,18 @@
 //! supported subset is an error at its place; all of a file's errors come
 //! out in one run.
 
-use super::fll_rule::{self, Names};
-use super::fll_shape::{self, TermError};
+mod rules;
+mod write;
+
+pub use write::write;
+
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary, WeightedType};
-use crate::ir::{
-    AggregateOutput, Behaviour, Controller, Fusion, HedgedConclusion, IR_VERSION, Operators, Rule,
-    Term, Variable,
-};
+use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary, WeightedType, one_of};
+use crate::interchange::build;
+use crate::interchange::fuzzylite_terms::{self, TermError};
+use crate::ir::{AggregateOutput, Controller, HedgedConclusion, Operators, Term, Variable};
 use crate::source::Span;
+use rules::Names;
 
 /// fuzzylite's integration resolution when the file gives none.
 pub const DEFAULT_RESOLUTION: usize = 1000;
@@ -295,7 +298,7 @@ impl<'a> Importer<'a> {
             return;
         };
         // A function term's parameters are a formula, not numbers: name the shape.
-        if kind != "Linear" && fll_shape::shape(kind, &[]) == Err(TermError::Unsupported) {
+        if kind != "Linear" && fuzzylite_terms::shape(kind, &[]) == Err(TermError::Unsupported) {
             return self.unsupported(format!("the term shape `{kind}`"), kind_span);
         }
         let mut parameters = Vec::new();
@@ -315,8 +318,8 @@ impl<'a> Importer<'a> {
             }
         }
         let shape = match kind {
-            "Linear" => fll_shape::linear(&parameters, self.inputs.len()),
-            _ => fll_shape::shape(kind, &parameters),
+            "Linear" => fuzzylite_terms::linear(&parameters, self.inputs.len()),
+            _ => fuzzylite_terms::shape(kind, &parameters),
         };
         let shape = match shape {
             Ok(shape) => shape,
@@ -353,20 +356,15 @@ impl<'a> Importer<'a> {
 
     fn defuzzifier(&mut self, line: &Line) {
         let words = line.words();
-        let method = match words.first().map(|w| w.0) {
-            Some("Centroid") => Defuzzifier::Centroid,
-            Some("Bisector") => Defuzzifier::Bisector,
-            Some("MeanOfMaximum") => Defuzzifier::MeanOfMaximum,
-            Some("SmallestOfMaximum") => Defuzzifier::SmallestOfMaximum,
-            Some("LargestOfMaximum") => Defuzzifier::LargestOfMaximum,
-            Some(name @ ("WeightedAverage" | "WeightedSum")) => {
-                return self.weighted_defuzzifier(name, &words[1..]);
+        let Some(&(name, span)) = words.first() else {
+            return self.expected("a defuzzifier", line);
+        };
+        let method = match Defuzzifier::from_fuzzylite_name(name) {
+            Some(weighted) if weighted.is_weighted() => {
+                return self.weighted_defuzzifier(weighted, &words[1..]);
             }
-            Some(other) => {
-                let span = words[0].1;
-                return self.unsupported(format!("the defuzzifier `{other}`"), span);
-            }
-            None => return self.expected("a defuzzifier", line),
+            Some(method) => method,
+            None => return self.unsupported(format!("the defuzzifier `{name}`"), span),
         };
         let resolution = match words.get(1) {
             None => DEFAULT_RESOLUTION,
@@ -393,26 +391,24 @@ impl<'a> Importer<'a> {
     }
 
     /// `defuzzifier: WeightedAverage|WeightedSum [Automatic|TakagiSugeno|Tsukamoto]`.
-    fn weighted_defuzzifier(&mut self, name: &str, rest: &[(&str, Span)]) {
+    fn weighted_defuzzifier(&mut self, method: Defuzzifier, rest: &[(&str, Span)]) {
         let weighted = match rest {
-            [] | [("Automatic", _)] => WeightedType::Automatic,
-            [("TakagiSugeno", _)] => WeightedType::TakagiSugeno,
-            [("Tsukamoto", _)] => WeightedType::Tsukamoto,
-            [(word, span), ..] => {
-                return self.error(
-                    Problem::FllSyntax {
-                        expected: "`Automatic`, `TakagiSugeno` or `Tsukamoto`".into(),
-                        found: (*word).into(),
-                    },
-                    *span,
-                );
-            }
+            [] => WeightedType::Automatic,
+            [(word, span), ..] => match (WeightedType::from_fuzzylite_name(word), rest.len()) {
+                (Some(weighted), 1) => weighted,
+                _ => {
+                    return self.error(
+                        Problem::FllSyntax {
+                            expected: one_of(WeightedType::all().map(Vocabulary::fuzzylite_name)),
+                            found: (*word).into(),
+                        },
+                        *span,
+                    );
+                }
+            },
         };
         let setting = self.settings.last_mut().expect("an output");
-        setting.defuzzifier = match name {
-            "WeightedSum" => Defuzzifier::WeightedSum,
-            _ => Defuzzifier::WeightedAverage,
-        };
+        setting.defuzzifier = method;
         setting.weighted = weighted;
     }
 
@@ -467,10 +463,10 @@ impl<'a> Importer<'a> {
         for block in &self.blocks {
             let mut rules = Vec::new();
             for line in &block.rules {
-                match fll_rule::parse(line.value, line.value_start, &names) {
+                match rules::parse(line.value, line.value_start, &names) {
                     Ok(parsed) => {
-                        if needs(&parsed.antecedent, true) && block.conjunction_none
-                            || needs(&parsed.antecedent, false) && block.disjunction_none
+                        if needs(&parsed.rule.antecedent, true) && block.conjunction_none
+                            || needs(&parsed.rule.antecedent, false) && block.disjunction_none
                         {
                             self.diagnostics.push(
                                 Problem::FllUnsupported {
@@ -490,30 +486,18 @@ impl<'a> Importer<'a> {
                                 });
                             }
                         }
-                        rules.push(Rule {
-                            label: format!("#{}", rules.len() + 1),
-                            antecedent: parsed.antecedent,
-                            consequents: parsed.consequents,
-                            weight: parsed.weight,
-                            allow: Vec::new(),
-                            span: line.value_span(),
-                            weight_span: parsed.weight_span,
-                        });
+                        let label = format!("#{}", rules.len() + 1);
+                        rules.push(parsed.rule.labelled(label, line.value_span()));
                     }
                     Err(diagnostic) => self.diagnostics.push(diagnostic),
                 }
             }
-            behaviours.push(Behaviour {
-                name: block.name.clone(),
-                threshold: 0.0,
-                operators: block.operators,
+            behaviours.push(build::behaviour(
+                block.name.clone(),
+                block.operators,
                 rules,
-                // An imported engine is judged by fuzzylite's rules, not bbfm's coverage lint.
-                partial: true,
-                allow: Vec::new(),
-                span: block.span,
-                threshold_span: block.span,
-            });
+                block.span,
+            ));
         }
         for ((setting, none), output) in self
             .settings
@@ -530,20 +514,13 @@ impl<'a> Importer<'a> {
                 output.midpoints = None;
             }
         }
-        let controller = Controller {
-            version: IR_VERSION,
-            inputs: self.inputs,
-            outputs: self.outputs,
-            fusion: Fusion::Aggregate {
-                behaviours: (0..behaviours.len()).collect(),
-                outputs: self.settings,
-                hedged_conclusions,
-            },
+        let controller = build::controller(
+            self.inputs,
+            self.outputs,
             behaviours,
-            alternatives: Vec::new(),
-            selected: None,
-            tuning: Default::default(),
-        };
+            self.settings,
+            hedged_conclusions,
+        );
         (controller, self.diagnostics)
     }
 }

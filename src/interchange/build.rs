@@ -1,0 +1,86 @@
+//! The IR every reader builds: an engine of rule blocks becomes one
+//! behaviour per block under the aggregate fusion, judged by its own tool's
+//! rules rather than bbfm's coverage lint.
+
+use crate::fuzzy::Hedge;
+use crate::ir::{
+    AggregateOutput, Antecedent, Behaviour, Consequent, Controller, Fusion, HedgedConclusion,
+    IR_VERSION, Operators, Rule, Variable,
+};
+use crate::source::Span;
+
+/// A rule as a reader parsed it: all of the IR's rule but its label and place.
+#[derive(Debug, PartialEq)]
+pub struct ParsedRule {
+    pub antecedent: Antecedent,
+    pub consequents: Vec<Consequent>,
+    pub weight: f64,
+    pub weight_span: Span,
+}
+
+impl ParsedRule {
+    /// The rule labelled `label`, written at `span`.
+    pub fn labelled(self, label: String, span: Span) -> Rule {
+        Rule {
+            label,
+            antecedent: self.antecedent,
+            consequents: self.consequents,
+            weight: self.weight,
+            allow: Vec::new(),
+            span,
+            weight_span: self.weight_span,
+        }
+    }
+}
+
+/// `condition` under the hedges written before its term, left to right
+/// (`None` for `not`): they apply right to left, `not very T` is `not (very T)`.
+pub fn hedged(mut condition: Antecedent, hedges: Vec<Option<Hedge>>) -> Antecedent {
+    for h in hedges.into_iter().rev() {
+        condition = match h {
+            None => Antecedent::Not(Box::new(condition)),
+            Some(h) => Antecedent::Hedged(h, Box::new(condition)),
+        };
+    }
+    condition
+}
+
+/// A rule block as a behaviour, written at `span`.
+pub fn behaviour(name: String, operators: Operators, rules: Vec<Rule>, span: Span) -> Behaviour {
+    Behaviour {
+        name,
+        threshold: 0.0,
+        operators,
+        rules,
+        // An imported engine is judged by its own tool's rules, not bbfm's coverage lint.
+        partial: true,
+        allow: Vec::new(),
+        span,
+        threshold_span: span,
+    }
+}
+
+/// The engine: every behaviour, in order, under the aggregate fusion with
+/// one setting per output.
+pub fn controller(
+    inputs: Vec<Variable>,
+    outputs: Vec<Variable>,
+    behaviours: Vec<Behaviour>,
+    settings: Vec<AggregateOutput>,
+    hedged_conclusions: Vec<HedgedConclusion>,
+) -> Controller {
+    Controller {
+        version: IR_VERSION,
+        inputs,
+        outputs,
+        fusion: Fusion::Aggregate {
+            behaviours: (0..behaviours.len()).collect(),
+            outputs: settings,
+            hedged_conclusions,
+        },
+        behaviours,
+        alternatives: Vec::new(),
+        selected: None,
+        tuning: Default::default(),
+    }
+}
