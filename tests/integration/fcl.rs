@@ -335,6 +335,7 @@ fn a_point_list_tipper_decides_as_the_same_tipper_in_shapes() {
 fn what_fcl_cannot_say_is_named_by_the_exporter() {
     let (controller, _) = super::common::build("rules/bbfm.bbfm");
     let errors = fcl::write(&controller).expect_err("a lexicographic controller");
+    let errors: Vec<String> = errors.iter().map(ToString::to_string).collect();
     insta::assert_snapshot!(errors.join("\n"));
 }
 

@@ -54,6 +54,7 @@ fn exported_engines_decide_bit_for_bit_as_imported() {
         let exported = match fll::write(&analysis.controller) {
             Ok(exported) => exported,
             Err(problems) => {
+                let problems: Vec<String> = problems.iter().map(ToString::to_string).collect();
                 if REFUSED.contains(&name.as_str()) {
                     skipped += 1;
                 } else {
@@ -110,7 +111,7 @@ fn the_paper_controller_is_refused_naming_the_lexicographic_fusion() {
     assert!(
         problems
             .iter()
-            .any(|p| p.contains("the lexicographic fusion")),
+            .any(|p| p.about.is_none() && p.message.contains("the lexicographic fusion")),
         "{problems:?}"
     );
 }

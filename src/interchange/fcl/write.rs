@@ -14,33 +14,36 @@
 use super::DEFAULT_RESOLUTION;
 use crate::fuzzy::{Vocabulary, WeightedType};
 use crate::interchange::fuzzylite_terms;
+use crate::interchange::refusal::{About, Refusal};
 use crate::ir::{Antecedent, Controller, Fusion, Term, Variable};
 use crate::membership::Shape;
 use std::fmt::Write;
 
-/// The FCL text of `controller`, or one message per construct FCL cannot express.
-pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
+/// The FCL text of `controller`, or one refusal per construct FCL cannot express.
+pub fn write(controller: &Controller) -> Result<String, Vec<Refusal>> {
     let mut errors = Vec::new();
     let mut fcl = String::from("FUNCTION_BLOCK bbfm\n\n");
-    let settings = match &controller.fusion {
-        Fusion::Aggregate { outputs, .. } => Some(outputs),
-        fusion => {
-            errors.push(format!(
+    let settings =
+        match &controller.fusion {
+            Fusion::Aggregate { outputs, .. } => Some(outputs),
+            fusion => {
+                errors.push(Refusal::new(
+None,format!(
                 "the fusion: the {} fusion has no FCL form (FCL aggregates every rule block)",
                 fusion.strategy()
-            ));
-            None
-        }
-    };
+            )));
+                None
+            }
+        };
     if !controller.alternatives.is_empty() {
         let names: Vec<String> = controller
             .alternatives
             .iter()
             .map(|a| format!("`{}`", a.name))
             .collect();
-        errors.push(format!(
-            "the named fusions {}: FCL has one fusion",
-            names.join(", ")
+        errors.push(Refusal::new(
+            None,
+            format!("the named fusions {}: FCL has one fusion", names.join(", ")),
         ));
     }
     for (keyword, variables) in [
@@ -53,6 +56,7 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
             check_name(
                 &variable.name,
                 &format!("variable `{}`", variable.name),
+                Some(About::variable(&variable.name)),
                 &mut errors,
             );
             let _ = writeln!(fcl, "  {} : REAL;", variable.name);
@@ -77,27 +81,30 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
         // A weighted output has no grid; `fcl::import` gives it none.
         let weighted = setting.is_some_and(|s| s.defuzzifier.is_weighted());
         if !weighted && output.midpoints != Some(DEFAULT_RESOLUTION) {
-            errors.push(match output.midpoints {
+            errors.push(Refusal::new(
+Some(About::variable(&output.name)),match output.midpoints {
                 Some(cells) => format!(
                     "{place}: a resolution of {cells} (FCL has none; it is read as {DEFAULT_RESOLUTION})"
                 ),
                 None => format!("{place}: a grid of steps, not fuzzylite's midpoints"),
-            });
+            }));
         }
         if let Some(setting) = setting {
             // FCL cannot name the weighted type: it is read back as inferred
             // from the terms, which must then give the same one.
             let inferred = WeightedType::infer(output.terms.iter().map(|t| &t.shape));
             if weighted && !setting.weighted.is_automatic() && inferred != Ok(setting.weighted) {
-                errors.push(format!(
+                errors.push(Refusal::new(
+Some(About::variable(&output.name)),format!(
                     "{place}: the weighted type `{}` (FCL cannot name it, and the terms do not imply it)",
                     setting.weighted.fuzzylite_name()
-                ));
+                )));
             }
             if setting.activation_threshold.is_some() || setting.tolerance != 0.0 {
-                errors.push(format!(
+                errors.push(Refusal::new(
+Some(About::variable(&output.name)),format!(
                     "{place}: fuzzylite C++'s conventions (FCL does not carry them: use `--profile fuzzylite`)"
-                ));
+                )));
             }
             let _ = writeln!(fcl, "  METHOD : {};", setting.defuzzifier.fcl_name());
             let _ = writeln!(fcl, "  ACCU : {};", setting.aggregation.fcl_name());
@@ -121,11 +128,19 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
             continue;
         };
         let place = format!("rule block `{}`", behaviour.name);
-        check_name(&behaviour.name, &place, &mut errors);
+        check_name(
+            &behaviour.name,
+            &place,
+            Some(About::behaviour(&behaviour.name)),
+            &mut errors,
+        );
         if behaviour.threshold != 0.0 {
-            errors.push(format!(
-                "{place}: the threshold {} (FCL rule blocks have none)",
-                behaviour.threshold
+            errors.push(Refusal::new(
+                Some(About::behaviour(&behaviour.name)),
+                format!(
+                    "{place}: the threshold {} (FCL rule blocks have none)",
+                    behaviour.threshold
+                ),
             ));
         }
         let operators = behaviour.operators;
@@ -136,7 +151,10 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
         for (number_in_block, rule) in behaviour.rules.iter().enumerate() {
             let rule_place = format!("{place}, rule {}", rule.label);
             let condition = condition(&rule.antecedent, controller, false)
-                .map_err(|e| errors.push(format!("{rule_place}: {e}")))
+                .map_err(|e| {
+                    let about = About::rule(&behaviour.name, &rule.label);
+                    errors.push(Refusal::new(Some(about), format!("{rule_place}: {e}")))
+                })
                 .unwrap_or_default();
             let conclusions: Vec<String> = rule
                 .consequents
@@ -187,19 +205,23 @@ fn range(variable: &Variable) -> String {
     )
 }
 
-fn terms(variable: &Variable, role: &str, fcl: &mut String, errors: &mut Vec<String>) {
+fn terms(variable: &Variable, role: &str, fcl: &mut String, errors: &mut Vec<Refusal>) {
     for (t, term) in variable.terms.iter().enumerate() {
         let place = format!("{role} `{}`, term `{}`", variable.name, term.name);
-        check_name(&term.name, &place, errors);
+        let about = About::term(&variable.name, &term.name);
+        check_name(&term.name, &place, Some(about.clone()), errors);
         // fuzzylite's FLL allows it; an FCL reader takes one term per name.
         if variable.terms[..t].iter().any(|u| u.name == term.name) {
-            errors.push(format!("{place}: a second term of that name"));
+            errors.push(Refusal::new(
+                Some(About::term(&variable.name, &term.name)),
+                format!("{place}: a second term of that name"),
+            ));
         }
         match shape(term) {
             Ok(text) => {
                 let _ = writeln!(fcl, "  TERM {} := {text};", term.name);
             }
-            Err(e) => errors.push(format!("{place}: {e}")),
+            Err(e) => errors.push(Refusal::new(Some(about), format!("{place}: {e}"))),
         }
     }
 }
@@ -309,18 +331,22 @@ const RESERVED: &[&str] = &[
     "END_FUNCTION_BLOCK",
 ];
 
-fn check_name(name: &str, place: &str, errors: &mut Vec<String>) {
+fn check_name(name: &str, place: &str, about: Option<About>, errors: &mut Vec<Refusal>) {
     let mut chars = name.chars();
     let identifier = chars
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !identifier {
-        errors.push(format!(
-            "{place}: the name `{name}` is not an FCL identifier (letters, digits, `_`)"
+        errors.push(Refusal::new(
+            about.clone(),
+            format!("{place}: the name `{name}` is not an FCL identifier (letters, digits, `_`)"),
         ));
     } else if RESERVED.iter().any(|r| r.eq_ignore_ascii_case(name)) {
-        errors.push(format!("{place}: the name `{name}` is an FCL keyword"));
+        errors.push(Refusal::new(
+            about,
+            format!("{place}: the name `{name}` is an FCL keyword"),
+        ));
     }
 }
 
@@ -403,8 +429,9 @@ RULEBLOCK r RULE 1 : IF a IS t THEN y IS c; RULE 2 : IF a IS NOT t THEN y IS l; 
         };
         outputs[0].weighted = WeightedType::Tsukamoto;
         let errors = write(&controller).expect_err("a type FCL cannot name");
+        assert_eq!(errors[0].about, Some(About::variable("y")));
         assert_eq!(
-            errors,
+            errors.iter().map(ToString::to_string).collect::<Vec<_>>(),
             vec![
                 "output `y`: the weighted type `Tsukamoto` (FCL cannot name it, and the terms do not imply it)"
             ]
@@ -421,8 +448,18 @@ RULEBLOCK r RULE 1 : IF a IS t THEN y IS c; RULE 2 : IF a IS NOT t THEN y IS l; 
             .replace("b IS t", "b IS and");
         let (controller, diagnostics) = import(&text);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
+        let refusals = write(&controller).expect_err("not exportable");
+        let about: Vec<Option<About>> = refusals.iter().map(|r| r.about.clone()).collect();
         assert_eq!(
-            write(&controller).expect_err("not exportable"),
+            about,
+            [
+                Some(About::term("b", "and")),
+                Some(About::rule("r", "1")),
+                Some(About::rule("r", "2")),
+            ]
+        );
+        assert_eq!(
+            refusals.iter().map(ToString::to_string).collect::<Vec<_>>(),
             vec![
                 "input `b`, term `and`: the name `and` is an FCL keyword",
                 "rule block `r`, rule 1: `not` of a compound condition (fuzzylite negates terms only)",

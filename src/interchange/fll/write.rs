@@ -13,21 +13,25 @@
 
 use crate::fuzzy::{Hedge, SNorm, Vocabulary};
 use crate::interchange::fuzzylite_terms;
+use crate::interchange::refusal::{About, Refusal};
 use crate::ir::{AggregateOutput, Antecedent, Behaviour, Controller, Fusion, Rule, Variable};
 use std::fmt::Write;
 
 /// Writes `controller` as an FLL engine, or lists every construct FLL cannot express.
-pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
+pub fn write(controller: &Controller) -> Result<String, Vec<Refusal>> {
     let mut writer = Writer {
         out: String::new(),
         problems: Vec::new(),
     };
     let settings = writer.fusion(controller);
     for alternative in &controller.alternatives {
-        writer.cannot(format!(
-            "the named fusion `{}` (an FLL engine has one)",
-            alternative.name
-        ));
+        writer.cannot(
+            Some(About::Alternative(alternative.name.clone())),
+            format!(
+                "the named fusion `{}` (an FLL engine has one)",
+                alternative.name
+            ),
+        );
     }
     writer.names(controller);
     writer.line("Engine: exported");
@@ -37,10 +41,10 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
     for (index, output) in controller.outputs.iter().enumerate() {
         match settings.and_then(|s| s.get(index)) {
             Some(setting) => writer.output(output, setting),
-            None => writer.cannot(format!(
-                "output `{}` without aggregate settings",
-                output.name
-            )),
+            None => writer.cannot(
+                Some(About::variable(&output.name)),
+                format!("output `{}` without aggregate settings", output.name),
+            ),
         }
     }
     for (index, behaviour) in controller.behaviours.iter().enumerate() {
@@ -55,7 +59,7 @@ pub fn write(controller: &Controller) -> Result<String, Vec<String>> {
 
 struct Writer {
     out: String,
-    problems: Vec<String>,
+    problems: Vec<Refusal>,
 }
 
 impl Writer {
@@ -64,8 +68,8 @@ impl Writer {
         self.out.push('\n');
     }
 
-    fn cannot(&mut self, construct: String) {
-        self.problems.push(construct);
+    fn cannot(&mut self, about: Option<About>, construct: String) {
+        self.problems.push(Refusal::new(about, construct));
     }
 
     /// The aggregate fusion's settings; any other fusion is a problem.
@@ -80,6 +84,7 @@ impl Writer {
                 let all: Vec<usize> = (0..controller.behaviours.len()).collect();
                 if *behaviours != all {
                     self.cannot(
+None,
                         "an aggregate fusion of some behaviours or in another order (fuzzylite aggregates every rule block in order)"
                             .into(),
                     );
@@ -88,12 +93,16 @@ impl Writer {
             }
             Fusion::Lexicographic { .. } => {
                 self.cannot(
+                    None,
                     "the lexicographic fusion (fuzzylite aggregates its rule blocks)".into(),
                 );
                 None
             }
             Fusion::Blend { .. } => {
-                self.cannot("the blend fusion (fuzzylite aggregates its rule blocks)".into());
+                self.cannot(
+                    None,
+                    "the blend fusion (fuzzylite aggregates its rule blocks)".into(),
+                );
                 None
             }
         }
@@ -105,33 +114,52 @@ impl Writer {
         let mut seen: Vec<&str> = Vec::new();
         for variable in variables {
             if seen.contains(&variable.name.as_str()) {
-                self.cannot(format!("the repeated variable name `{}`", variable.name));
+                self.cannot(
+                    Some(About::variable(&variable.name)),
+                    format!("the repeated variable name `{}`", variable.name),
+                );
             }
             seen.push(&variable.name);
-            self.name("variable", &variable.name);
+            self.name(
+                "variable",
+                &variable.name,
+                Some(About::variable(&variable.name)),
+            );
             for (i, term) in variable.terms.iter().enumerate() {
                 let place = format!("term of `{}`", variable.name);
-                self.name(&place, &term.name);
+                self.name(
+                    &place,
+                    &term.name,
+                    Some(About::term(&variable.name, &term.name)),
+                );
                 if variable.terms[..i].iter().any(|t| t.name == term.name) {
-                    self.cannot(format!(
-                        "the repeated term name `{}` of `{}`",
-                        term.name, variable.name
-                    ));
+                    self.cannot(
+                        Some(About::term(&variable.name, &term.name)),
+                        format!(
+                            "the repeated term name `{}` of `{}`",
+                            term.name, variable.name
+                        ),
+                    );
                 }
             }
         }
         for behaviour in &controller.behaviours {
-            self.name("behaviour", &behaviour.name);
+            self.name(
+                "behaviour",
+                &behaviour.name,
+                Some(About::behaviour(&behaviour.name)),
+            );
         }
     }
 
-    fn name(&mut self, what: &str, name: &str) {
+    fn name(&mut self, what: &str, name: &str, about: Option<About>) {
         let valid = !name.is_empty()
             && name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.');
         if !valid || is_keyword(name) {
-            self.cannot(format!(
+            self.cannot(
+about,format!(
                 "the {what} name `{name}` (FLL names are letters, digits, `_` and `.`, and no rule keyword)"
             ));
         }
@@ -151,14 +179,18 @@ impl Writer {
             _ if weighted => 0,
             Some(cells) if output.step == Some((output.max - output.min) / cells as f64) => cells,
             Some(_) => {
-                self.cannot(format!(
-                    "the step of output `{}`, which is not its range over its resolution",
-                    output.name
-                ));
+                self.cannot(
+                    Some(About::variable(&output.name)),
+                    format!(
+                        "the step of output `{}`, which is not its range over its resolution",
+                        output.name
+                    ),
+                );
                 1
             }
             None => {
-                self.cannot(format!(
+                self.cannot(
+Some(About::variable(&output.name)),format!(
                     "the grid of output `{}` (min, min + step, ... max: fuzzylite samples at midpoints)",
                     output.name
                 ));
@@ -192,7 +224,8 @@ impl Writer {
             ));
         }
         if setting.activation_threshold.is_some() || setting.tolerance != 0.0 {
-            self.cannot(format!(
+            self.cannot(
+Some(About::variable(&output.name)),format!(
                 "the fuzzylite C++ conventions of output `{}` (FLL does not carry them: use `--profile fuzzylite`)",
                 output.name
             ));
@@ -213,29 +246,38 @@ impl Writer {
                     }
                     self.line(&line);
                 }
-                None => self.cannot(format!(
-                    "the {} shape of term `{}.{}`",
-                    term.shape.name(),
-                    variable.name,
-                    term.name
-                )),
+                None => self.cannot(
+                    Some(About::term(&variable.name, &term.name)),
+                    format!(
+                        "the {} shape of term `{}.{}`",
+                        term.shape.name(),
+                        variable.name,
+                        term.name
+                    ),
+                ),
             }
         }
     }
 
     fn block(&mut self, controller: &Controller, index: usize, behaviour: &Behaviour) {
         if behaviour.threshold != 0.0 {
-            self.cannot(format!(
-                "the threshold {} of behaviour `{}`",
-                behaviour.threshold, behaviour.name
-            ));
+            self.cannot(
+                Some(About::behaviour(&behaviour.name)),
+                format!(
+                    "the threshold {} of behaviour `{}`",
+                    behaviour.threshold, behaviour.name
+                ),
+            );
         }
         let operators = behaviour.operators;
         if operators.aggregation != SNorm::default() {
-            self.cannot(format!(
-                "the aggregation of behaviour `{}` (fuzzylite aggregates per output)",
-                behaviour.name
-            ));
+            self.cannot(
+                Some(About::behaviour(&behaviour.name)),
+                format!(
+                    "the aggregation of behaviour `{}` (fuzzylite aggregates per output)",
+                    behaviour.name
+                ),
+            );
         }
         self.line(&format!("RuleBlock: {}", behaviour.name));
         self.line("  enabled: true");
@@ -255,10 +297,13 @@ impl Writer {
         for (position, rule) in behaviour.rules.iter().enumerate() {
             match rule_text(controller, (index, position), rule) {
                 Ok(text) => self.line(&format!("  rule: {text}")),
-                Err(construct) => self.cannot(format!(
-                    "{construct} in rule {} of behaviour `{}`",
-                    rule.label, behaviour.name
-                )),
+                Err(construct) => self.cannot(
+                    Some(About::rule(&behaviour.name, &rule.label)),
+                    format!(
+                        "{construct} in rule {} of behaviour `{}`",
+                        rule.label, behaviour.name
+                    ),
+                ),
             }
         }
     }
@@ -468,8 +513,19 @@ RuleBlock: second
         controller.inputs[1].name = "b c".into();
         controller.behaviours[1].rules[0].antecedent = Antecedent::Or(Vec::new());
         let problems = write(&controller).expect_err("not exportable");
+        let about: Vec<Option<About>> = problems.iter().map(|p| p.about.clone()).collect();
         assert_eq!(
-            problems,
+            about,
+            [
+                Some(About::variable("b c")),
+                Some(About::term("a", "low")),
+                Some(About::variable("u")),
+                Some(About::behaviour("first")),
+                Some(About::rule("second", "#1")),
+            ]
+        );
+        assert_eq!(
+            problems.iter().map(ToString::to_string).collect::<Vec<_>>(),
             vec![
                 "the variable name `b c` (FLL names are letters, digits, `_` and `.`, and no rule keyword)",
                 "the singleton shape of term `a.low`",
