@@ -11,23 +11,27 @@
 //! conditions FLL has no words for, names FLL cannot spell. Rule labels and
 //! lint settings are not part of a fuzzylite engine and are not written.
 
-use crate::fuzzy::{Defuzzifier, Hedge, SNorm, Vocabulary};
+use crate::fuzzy::{Hedge, SNorm, Vocabulary};
+use crate::interchange::fuzzylite_terms;
+use crate::interchange::refusal::{About, Refusal};
 use crate::ir::{AggregateOutput, Antecedent, Behaviour, Controller, Fusion, Rule, Variable};
-use crate::membership::Shape;
 use std::fmt::Write;
 
 /// Writes `controller` as an FLL engine, or lists every construct FLL cannot express.
-pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
+pub fn write(controller: &Controller) -> Result<String, Vec<Refusal>> {
     let mut writer = Writer {
         out: String::new(),
         problems: Vec::new(),
     };
     let settings = writer.fusion(controller);
     for alternative in &controller.alternatives {
-        writer.cannot(format!(
-            "the named fusion `{}` (an FLL engine has one)",
-            alternative.name
-        ));
+        writer.cannot(
+            Some(About::Alternative(alternative.name.clone())),
+            format!(
+                "the named fusion `{}` (an FLL engine has one)",
+                alternative.name
+            ),
+        );
     }
     writer.names(controller);
     writer.line("Engine: exported");
@@ -37,10 +41,10 @@ pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
     for (index, output) in controller.outputs.iter().enumerate() {
         match settings.and_then(|s| s.get(index)) {
             Some(setting) => writer.output(output, setting),
-            None => writer.cannot(format!(
-                "output `{}` without aggregate settings",
-                output.name
-            )),
+            None => writer.cannot(
+                Some(About::variable(&output.name)),
+                format!("output `{}` without aggregate settings", output.name),
+            ),
         }
     }
     for (index, behaviour) in controller.behaviours.iter().enumerate() {
@@ -55,7 +59,7 @@ pub fn export(controller: &Controller) -> Result<String, Vec<String>> {
 
 struct Writer {
     out: String,
-    problems: Vec<String>,
+    problems: Vec<Refusal>,
 }
 
 impl Writer {
@@ -64,8 +68,8 @@ impl Writer {
         self.out.push('\n');
     }
 
-    fn cannot(&mut self, construct: String) {
-        self.problems.push(construct);
+    fn cannot(&mut self, about: Option<About>, construct: String) {
+        self.problems.push(Refusal::new(about, construct));
     }
 
     /// The aggregate fusion's settings; any other fusion is a problem.
@@ -80,6 +84,7 @@ impl Writer {
                 let all: Vec<usize> = (0..controller.behaviours.len()).collect();
                 if *behaviours != all {
                     self.cannot(
+None,
                         "an aggregate fusion of some behaviours or in another order (fuzzylite aggregates every rule block in order)"
                             .into(),
                     );
@@ -88,12 +93,16 @@ impl Writer {
             }
             Fusion::Lexicographic { .. } => {
                 self.cannot(
+                    None,
                     "the lexicographic fusion (fuzzylite aggregates its rule blocks)".into(),
                 );
                 None
             }
             Fusion::Blend { .. } => {
-                self.cannot("the blend fusion (fuzzylite aggregates its rule blocks)".into());
+                self.cannot(
+                    None,
+                    "the blend fusion (fuzzylite aggregates its rule blocks)".into(),
+                );
                 None
             }
         }
@@ -105,33 +114,52 @@ impl Writer {
         let mut seen: Vec<&str> = Vec::new();
         for variable in variables {
             if seen.contains(&variable.name.as_str()) {
-                self.cannot(format!("the repeated variable name `{}`", variable.name));
+                self.cannot(
+                    Some(About::variable(&variable.name)),
+                    format!("the repeated variable name `{}`", variable.name),
+                );
             }
             seen.push(&variable.name);
-            self.name("variable", &variable.name);
+            self.name(
+                "variable",
+                &variable.name,
+                Some(About::variable(&variable.name)),
+            );
             for (i, term) in variable.terms.iter().enumerate() {
                 let place = format!("term of `{}`", variable.name);
-                self.name(&place, &term.name);
+                self.name(
+                    &place,
+                    &term.name,
+                    Some(About::term(&variable.name, &term.name)),
+                );
                 if variable.terms[..i].iter().any(|t| t.name == term.name) {
-                    self.cannot(format!(
-                        "the repeated term name `{}` of `{}`",
-                        term.name, variable.name
-                    ));
+                    self.cannot(
+                        Some(About::term(&variable.name, &term.name)),
+                        format!(
+                            "the repeated term name `{}` of `{}`",
+                            term.name, variable.name
+                        ),
+                    );
                 }
             }
         }
         for behaviour in &controller.behaviours {
-            self.name("behaviour", &behaviour.name);
+            self.name(
+                "behaviour",
+                &behaviour.name,
+                Some(About::behaviour(&behaviour.name)),
+            );
         }
     }
 
-    fn name(&mut self, what: &str, name: &str) {
+    fn name(&mut self, what: &str, name: &str, about: Option<About>) {
         let valid = !name.is_empty()
             && name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.');
         if !valid || is_keyword(name) {
-            self.cannot(format!(
+            self.cannot(
+about,format!(
                 "the {what} name `{name}` (FLL names are letters, digits, `_` and `.`, and no rule keyword)"
             ));
         }
@@ -151,14 +179,18 @@ impl Writer {
             _ if weighted => 0,
             Some(cells) if output.step == Some((output.max - output.min) / cells as f64) => cells,
             Some(_) => {
-                self.cannot(format!(
-                    "the step of output `{}`, which is not its range over its resolution",
-                    output.name
-                ));
+                self.cannot(
+                    Some(About::variable(&output.name)),
+                    format!(
+                        "the step of output `{}`, which is not its range over its resolution",
+                        output.name
+                    ),
+                );
                 1
             }
             None => {
-                self.cannot(format!(
+                self.cannot(
+Some(About::variable(&output.name)),format!(
                     "the grid of output `{}` (min, min + step, ... max: fuzzylite samples at midpoints)",
                     output.name
                 ));
@@ -176,23 +208,24 @@ impl Writer {
         if weighted {
             self.line(&format!(
                 "  defuzzifier: {} {}",
-                defuzzifier(setting.defuzzifier),
+                setting.defuzzifier.fuzzylite_name(),
                 setting.weighted.fuzzylite_name()
             ));
         } else if setting.resolution.is_none() && resolution == crate::ir::DEFAULT_MIDPOINTS {
             // fuzzylite's default, as the file left it.
             self.line(&format!(
                 "  defuzzifier: {}",
-                defuzzifier(setting.defuzzifier)
+                setting.defuzzifier.fuzzylite_name()
             ));
         } else {
             self.line(&format!(
                 "  defuzzifier: {} {resolution}",
-                defuzzifier(setting.defuzzifier)
+                setting.defuzzifier.fuzzylite_name()
             ));
         }
         if setting.activation_threshold.is_some() || setting.tolerance != 0.0 {
-            self.cannot(format!(
+            self.cannot(
+Some(About::variable(&output.name)),format!(
                 "the fuzzylite C++ conventions of output `{}` (FLL does not carry them: use `--profile fuzzylite`)",
                 output.name
             ));
@@ -205,7 +238,7 @@ impl Writer {
 
     fn terms(&mut self, variable: &Variable) {
         for term in &variable.terms {
-            match shape(&term.shape) {
+            match fuzzylite_terms::written(&term.shape) {
                 Some((kind, parameters)) => {
                     let mut line = format!("  term: {} {kind}", term.name);
                     for p in parameters {
@@ -213,29 +246,38 @@ impl Writer {
                     }
                     self.line(&line);
                 }
-                None => self.cannot(format!(
-                    "the {} shape of term `{}.{}`",
-                    term.shape.name(),
-                    variable.name,
-                    term.name
-                )),
+                None => self.cannot(
+                    Some(About::term(&variable.name, &term.name)),
+                    format!(
+                        "the {} shape of term `{}.{}`",
+                        term.shape.name(),
+                        variable.name,
+                        term.name
+                    ),
+                ),
             }
         }
     }
 
     fn block(&mut self, controller: &Controller, index: usize, behaviour: &Behaviour) {
         if behaviour.threshold != 0.0 {
-            self.cannot(format!(
-                "the threshold {} of behaviour `{}`",
-                behaviour.threshold, behaviour.name
-            ));
+            self.cannot(
+                Some(About::behaviour(&behaviour.name)),
+                format!(
+                    "the threshold {} of behaviour `{}`",
+                    behaviour.threshold, behaviour.name
+                ),
+            );
         }
         let operators = behaviour.operators;
         if operators.aggregation != SNorm::default() {
-            self.cannot(format!(
-                "the aggregation of behaviour `{}` (fuzzylite aggregates per output)",
-                behaviour.name
-            ));
+            self.cannot(
+                Some(About::behaviour(&behaviour.name)),
+                format!(
+                    "the aggregation of behaviour `{}` (fuzzylite aggregates per output)",
+                    behaviour.name
+                ),
+            );
         }
         self.line(&format!("RuleBlock: {}", behaviour.name));
         self.line("  enabled: true");
@@ -255,10 +297,13 @@ impl Writer {
         for (position, rule) in behaviour.rules.iter().enumerate() {
             match rule_text(controller, (index, position), rule) {
                 Ok(text) => self.line(&format!("  rule: {text}")),
-                Err(construct) => self.cannot(format!(
-                    "{construct} in rule {} of behaviour `{}`",
-                    rule.label, behaviour.name
-                )),
+                Err(construct) => self.cannot(
+                    Some(About::rule(&behaviour.name, &rule.label)),
+                    format!(
+                        "{construct} in rule {} of behaviour `{}`",
+                        rule.label, behaviour.name
+                    ),
+                ),
             }
         }
     }
@@ -395,75 +440,11 @@ fn proposition(
     }
 }
 
-fn defuzzifier(d: Defuzzifier) -> &'static str {
-    match d {
-        Defuzzifier::Centroid => "Centroid",
-        Defuzzifier::Bisector => "Bisector",
-        Defuzzifier::MeanOfMaximum => "MeanOfMaximum",
-        Defuzzifier::SmallestOfMaximum => "SmallestOfMaximum",
-        Defuzzifier::LargestOfMaximum => "LargestOfMaximum",
-        Defuzzifier::WeightedAverage => "WeightedAverage",
-        Defuzzifier::WeightedSum => "WeightedSum",
-    }
-}
-
-/// fuzzylite's name and parameter order of a shape (`fll_shape`'s inverse);
-/// `None` for a shape FLL has not.
-fn shape(shape: &Shape) -> Option<(&'static str, Vec<f64>)> {
-    Some(match *shape {
-        Shape::Constant { value } => ("Constant", vec![value]),
-        Shape::Rectangle { start, end } => ("Rectangle", vec![start, end]),
-        Shape::Gaussian { center, sigma } => ("Gaussian", vec![center, sigma]),
-        Shape::Sigmoid { slope, inflection } => ("Sigmoid", vec![inflection, slope]),
-        Shape::SShape { start, end } => ("SShape", vec![start, end]),
-        Shape::ZShape { start, end } => ("ZShape", vec![start, end]),
-        Shape::Ramp { start, end } => ("Ramp", vec![start, end]),
-        Shape::Cosine { center, width } => ("Cosine", vec![center, width]),
-        Shape::Concave { inflection, end } => ("Concave", vec![inflection, end]),
-        Shape::Spike { center, width } => ("Spike", vec![center, width]),
-        Shape::Binary { start, direction } => ("Binary", vec![start, direction]),
-        Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
-        Shape::Bell {
-            center,
-            width,
-            slope,
-        } => ("Bell", vec![center, width, slope]),
-        Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
-        Shape::GaussianProduct {
-            center_a,
-            sigma_a,
-            center_b,
-            sigma_b,
-        } => (
-            "GaussianProduct",
-            vec![center_a, sigma_a, center_b, sigma_b],
-        ),
-        Shape::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidDifference", vec![left, rising, falling, right]),
-        Shape::SigmoidProduct {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidProduct", vec![left, rising, falling, right]),
-        Shape::PiShape { a, b, c, d } => ("PiShape", vec![a, b, c, d]),
-        Shape::Discrete { .. } => ("Discrete", shape.parameters()),
-        Shape::SemiEllipse { start, end } => ("SemiEllipse", vec![start, end]),
-        Shape::Arc { start, end } => ("Arc", vec![start, end]),
-        Shape::Linear { .. } => ("Linear", shape.parameters()),
-        // fuzzylite has no singleton membership function.
-        Shape::Singleton { .. } => return None,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::interchange::fll;
+    use crate::membership::Shape;
 
     const ENGINE: &str = "Engine: e
 InputVariable: a
@@ -499,12 +480,12 @@ RuleBlock: second
     fn an_imported_engine_reads_back_the_same() {
         let (controller, diagnostics) = fll::import(ENGINE);
         assert!(diagnostics.is_empty(), "{diagnostics:?}");
-        let text = export(&controller).expect("exportable");
+        let text = write(&controller).expect("exportable");
         let (again, diagnostics) = fll::import(&text);
         assert!(diagnostics.is_empty(), "{text}\n{diagnostics:?}");
         assert_eq!(json(&again), json(&controller), "{text}");
         // Export is a fixed point from then on.
-        assert_eq!(export(&again).expect("exportable"), text);
+        assert_eq!(write(&again).expect("exportable"), text);
     }
 
     #[test]
@@ -531,9 +512,20 @@ RuleBlock: second
         controller.inputs[0].terms[0].shape = Shape::Singleton { at: 0.0 };
         controller.inputs[1].name = "b c".into();
         controller.behaviours[1].rules[0].antecedent = Antecedent::Or(Vec::new());
-        let problems = export(&controller).expect_err("not exportable");
+        let problems = write(&controller).expect_err("not exportable");
+        let about: Vec<Option<About>> = problems.iter().map(|p| p.about.clone()).collect();
         assert_eq!(
-            problems,
+            about,
+            [
+                Some(About::variable("b c")),
+                Some(About::term("a", "low")),
+                Some(About::variable("u")),
+                Some(About::behaviour("first")),
+                Some(About::rule("second", "#1")),
+            ]
+        );
+        assert_eq!(
+            problems.iter().map(ToString::to_string).collect::<Vec<_>>(),
             vec![
                 "the variable name `b c` (FLL names are letters, digits, `_` and `.`, and no rule keyword)",
                 "the singleton shape of term `a.low`",
