@@ -982,7 +982,7 @@ impl Problem {
             FclUnsupported { construct } => (
                 format!("bbfm cannot import {construct} yet"),
                 "not supported".into(),
-                Some("the FCL subset bbfm reads is listed in the docs of `src/interchange/fcl.rs`".into()),
+                Some("the FCL subset bbfm reads is listed in the docs of `src/interchange/fcl/mod.rs`".into()),
             ),
             FclSyntax { expected, found } => (
                 format!("expected {expected}, found {found}"),
