@@ -100,41 +100,335 @@ pub enum ShapeError {
     Pairs,
 }
 
-/// Every shape name the language accepts, with its parameter names.
-pub const SHAPES: &[(&str, &[&str])] = &[
-    ("gaussian", &["center", "sigma"]),
-    ("sigmoid", &["slope", "inflection"]),
-    ("triangle", &["a", "b", "c"]),
-    ("trapezoid", &["a", "b", "c", "d"]),
-    ("zshape", &["start", "end"]),
-    ("sshape", &["start", "end"]),
-    ("singleton", &["at"]),
-    ("rectangle", &["start", "end"]),
-    (
-        "gaussian_product",
-        &["center_a", "sigma_a", "center_b", "sigma_b"],
-    ),
-    ("bell", &["center", "width", "slope"]),
-    (
-        "sigmoid_difference",
-        &["left", "rising", "falling", "right"],
-    ),
-    ("sigmoid_product", &["left", "rising", "falling", "right"]),
-    ("pishape", &["a", "b", "c", "d"]),
-    ("ramp", &["start", "end"]),
-    ("cosine", &["center", "width"]),
-    ("concave", &["inflection", "end"]),
-    ("spike", &["center", "width"]),
-    ("binary", &["start", "direction"]),
-    ("constant", &["value"]),
-    // One pair or more: `discrete(x1, y1, x2, y2, ...)`.
-    ("discrete", &["x1", "y1"]),
-    ("semi_ellipse", &["start", "end"]),
-    ("arc", &["start", "end"]),
-    // One coefficient per input, in input order, then the constant:
-    // `linear(c1, ..., cn, c0)`, fuzzylite's order.
-    ("linear", &["c1", "c0"]),
+/// One shape of the vocabulary: its name and parameters in the language,
+/// and its name and parameter order in fuzzylite (FLL, and FCL in
+/// fuzzylite's dialect) and in MATLAB's FIS. Every reader and writer of a
+/// term reads this one table (`fuzzy` re-exports it beside the other enums'
+/// name tables).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ShapeRow {
+    /// The language's name (`gaussian`).
+    pub bbfm: &'static str,
+    /// The parameters in the language's order (`Shape::parameters`).
+    pub parameters: &'static [&'static str],
+    /// fuzzylite's class (`Gaussian`); `None` where fuzzylite has none.
+    pub fuzzylite: Option<Foreign>,
+    /// MATLAB's function (`gaussmf`); `None` where MATLAB has none.
+    pub matlab: Option<Foreign>,
+}
+
+/// A shape's name in another tool and the order it writes the parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Foreign {
+    pub name: &'static str,
+    /// For each parameter as that tool writes it, the index of the same
+    /// parameter in the language's order; empty for the shapes of any
+    /// length (discrete points, linear coefficients), written as they are.
+    pub order: &'static [usize],
+}
+
+impl Foreign {
+    /// Parameters written in this tool's order, put in the language's.
+    pub fn to_bbfm(&self, written: &[f64]) -> Vec<f64> {
+        if self.order.is_empty() {
+            return written.to_vec();
+        }
+        let mut ours = vec![0.0; self.order.len()];
+        for (&index, &value) in self.order.iter().zip(written) {
+            ours[index] = value;
+        }
+        ours
+    }
+
+    /// The language's parameters in this tool's order.
+    pub fn from_bbfm(&self, ours: &[f64]) -> Vec<f64> {
+        if self.order.is_empty() {
+            return ours.to_vec();
+        }
+        self.order.iter().map(|&index| ours[index]).collect()
+    }
+
+    /// For each parameter in the language's order, its position as written.
+    pub fn written_positions(&self, count: usize) -> Vec<usize> {
+        if self.order.is_empty() {
+            return (0..count).collect();
+        }
+        let mut positions = vec![0; self.order.len()];
+        for (written, &index) in self.order.iter().enumerate() {
+            positions[index] = written;
+        }
+        positions
+    }
+}
+
+/// Every shape the language accepts (discrete takes one pair or more,
+/// `discrete(x1, y1, x2, y2, ...)`; linear one coefficient per input in
+/// input order, then the constant, `linear(c1, ..., cn, c0)`, fuzzylite's
+/// order).
+pub const SHAPES: &[ShapeRow] = &[
+    ShapeRow {
+        bbfm: "gaussian",
+        parameters: &["center", "sigma"],
+        fuzzylite: Some(Foreign {
+            name: "Gaussian",
+            order: &[0, 1],
+        }),
+        matlab: Some(Foreign {
+            name: "gaussmf",
+            order: &[1, 0],
+        }),
+    },
+    ShapeRow {
+        bbfm: "sigmoid",
+        parameters: &["slope", "inflection"],
+        fuzzylite: Some(Foreign {
+            name: "Sigmoid",
+            order: &[1, 0],
+        }),
+        matlab: Some(Foreign {
+            name: "sigmf",
+            order: &[0, 1],
+        }),
+    },
+    ShapeRow {
+        bbfm: "triangle",
+        parameters: &["a", "b", "c"],
+        fuzzylite: Some(Foreign {
+            name: "Triangle",
+            order: &[0, 1, 2],
+        }),
+        matlab: Some(Foreign {
+            name: "trimf",
+            order: &[0, 1, 2],
+        }),
+    },
+    ShapeRow {
+        bbfm: "trapezoid",
+        parameters: &["a", "b", "c", "d"],
+        fuzzylite: Some(Foreign {
+            name: "Trapezoid",
+            order: &[0, 1, 2, 3],
+        }),
+        matlab: Some(Foreign {
+            name: "trapmf",
+            order: &[0, 1, 2, 3],
+        }),
+    },
+    ShapeRow {
+        bbfm: "zshape",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "ZShape",
+            order: &[0, 1],
+        }),
+        matlab: Some(Foreign {
+            name: "zmf",
+            order: &[0, 1],
+        }),
+    },
+    ShapeRow {
+        bbfm: "sshape",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "SShape",
+            order: &[0, 1],
+        }),
+        matlab: Some(Foreign {
+            name: "smf",
+            order: &[0, 1],
+        }),
+    },
+    ShapeRow {
+        bbfm: "singleton",
+        parameters: &["at"],
+        fuzzylite: None,
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "rectangle",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "Rectangle",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "gaussian_product",
+        parameters: &["center_a", "sigma_a", "center_b", "sigma_b"],
+        fuzzylite: Some(Foreign {
+            name: "GaussianProduct",
+            order: &[0, 1, 2, 3],
+        }),
+        matlab: Some(Foreign {
+            name: "gauss2mf",
+            order: &[1, 0, 3, 2],
+        }),
+    },
+    ShapeRow {
+        bbfm: "bell",
+        parameters: &["center", "width", "slope"],
+        fuzzylite: Some(Foreign {
+            name: "Bell",
+            order: &[0, 1, 2],
+        }),
+        matlab: Some(Foreign {
+            name: "gbellmf",
+            order: &[1, 2, 0],
+        }),
+    },
+    ShapeRow {
+        bbfm: "sigmoid_difference",
+        parameters: &["left", "rising", "falling", "right"],
+        fuzzylite: Some(Foreign {
+            name: "SigmoidDifference",
+            order: &[0, 1, 2, 3],
+        }),
+        matlab: Some(Foreign {
+            name: "dsigmf",
+            order: &[1, 0, 2, 3],
+        }),
+    },
+    ShapeRow {
+        bbfm: "sigmoid_product",
+        parameters: &["left", "rising", "falling", "right"],
+        fuzzylite: Some(Foreign {
+            name: "SigmoidProduct",
+            order: &[0, 1, 2, 3],
+        }),
+        matlab: Some(Foreign {
+            name: "psigmf",
+            order: &[1, 0, 2, 3],
+        }),
+    },
+    ShapeRow {
+        bbfm: "pishape",
+        parameters: &["a", "b", "c", "d"],
+        fuzzylite: Some(Foreign {
+            name: "PiShape",
+            order: &[0, 1, 2, 3],
+        }),
+        matlab: Some(Foreign {
+            name: "pimf",
+            order: &[0, 1, 2, 3],
+        }),
+    },
+    ShapeRow {
+        bbfm: "ramp",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "Ramp",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "cosine",
+        parameters: &["center", "width"],
+        fuzzylite: Some(Foreign {
+            name: "Cosine",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "concave",
+        parameters: &["inflection", "end"],
+        fuzzylite: Some(Foreign {
+            name: "Concave",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "spike",
+        parameters: &["center", "width"],
+        fuzzylite: Some(Foreign {
+            name: "Spike",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "binary",
+        parameters: &["start", "direction"],
+        fuzzylite: Some(Foreign {
+            name: "Binary",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "constant",
+        parameters: &["value"],
+        fuzzylite: Some(Foreign {
+            name: "Constant",
+            order: &[0],
+        }),
+        matlab: Some(Foreign {
+            name: "constant",
+            order: &[0],
+        }),
+    },
+    ShapeRow {
+        bbfm: "discrete",
+        parameters: &["x1", "y1"],
+        fuzzylite: Some(Foreign {
+            name: "Discrete",
+            order: &[],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "semi_ellipse",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "SemiEllipse",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "arc",
+        parameters: &["start", "end"],
+        fuzzylite: Some(Foreign {
+            name: "Arc",
+            order: &[0, 1],
+        }),
+        matlab: None,
+    },
+    ShapeRow {
+        bbfm: "linear",
+        parameters: &["c1", "c0"],
+        fuzzylite: Some(Foreign {
+            name: "Linear",
+            order: &[],
+        }),
+        matlab: Some(Foreign {
+            name: "linear",
+            order: &[],
+        }),
+    },
 ];
+
+/// The row of the language's shape `name`.
+pub fn shape_row(name: &str) -> Option<&'static ShapeRow> {
+    SHAPES.iter().find(|row| row.bbfm == name)
+}
+
+/// The row of fuzzylite's class `class`.
+pub fn fuzzylite_row(class: &str) -> Option<&'static ShapeRow> {
+    SHAPES
+        .iter()
+        .find(|row| row.fuzzylite.is_some_and(|f| f.name == class))
+}
+
+/// The row of MATLAB's membership function `name`.
+pub fn matlab_row(name: &str) -> Option<&'static ShapeRow> {
+    SHAPES
+        .iter()
+        .find(|row| row.matlab.is_some_and(|m| m.name == name))
+}
 
 /// Whether parameter `index` of shape `name` may be infinite: binary's
 /// direction, which only its side of `start` matters for (fuzzylite writes
@@ -162,10 +456,8 @@ impl Shape {
                 constant,
             });
         }
-        let params = SHAPES
-            .iter()
-            .find(|(known, _)| *known == name)
-            .map(|(_, params)| params.len())
+        let params = shape_row(name)
+            .map(|row| row.parameters.len())
             .ok_or(ShapeError::Unknown)?;
         if args.len() != params {
             return Err(ShapeError::Arity { expected: params });
@@ -714,12 +1006,36 @@ mod tests {
             Shape::from_call("gauss", &[0.0, 1.0]),
             Err(ShapeError::Unknown)
         );
-        for (name, params) in SHAPES {
-            let args = vec![0.5; params.len()];
-            let shape = Shape::from_call(name, &args).expect("every listed shape builds");
-            assert_eq!(shape.name(), *name);
+        for row in SHAPES {
+            let args = vec![0.5; row.parameters.len()];
+            let shape = Shape::from_call(row.bbfm, &args).expect("every listed shape builds");
+            assert_eq!(shape.name(), row.bbfm);
             assert_eq!(shape.parameters(), args);
         }
+    }
+
+    #[test]
+    fn foreign_orders_are_permutations_that_read_back() {
+        for row in SHAPES {
+            for foreign in [row.fuzzylite, row.matlab].into_iter().flatten() {
+                if foreign.order.is_empty() {
+                    continue;
+                }
+                let mut sorted = foreign.order.to_vec();
+                sorted.sort_unstable();
+                let n = row.parameters.len();
+                assert_eq!(sorted, (0..n).collect::<Vec<_>>(), "{}", foreign.name);
+                let ours: Vec<f64> = (0..n).map(|i| i as f64).collect();
+                assert_eq!(foreign.to_bbfm(&foreign.from_bbfm(&ours)), ours);
+                let written = foreign.from_bbfm(&ours);
+                let positions = foreign.written_positions(n);
+                let back: Vec<f64> = positions.iter().map(|&p| written[p]).collect();
+                assert_eq!(back, ours, "{}", foreign.name);
+            }
+            assert_eq!(shape_row(row.bbfm), Some(row));
+        }
+        assert_eq!(matlab_row("gbellmf").map(|r| r.bbfm), Some("bell"));
+        assert_eq!(fuzzylite_row("Sigmoid").map(|r| r.bbfm), Some("sigmoid"));
     }
 
     fn discrete(xy: &[f64]) -> Shape {

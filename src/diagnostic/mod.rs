@@ -572,7 +572,7 @@ impl Problem {
                 Some(
                     match crate::suggest::closest(
                         name,
-                        crate::membership::SHAPES.iter().map(|(n, _)| *n),
+                        crate::membership::SHAPES.iter().map(|row| row.bbfm),
                     ) {
                         Some(near) => format!("did you mean `{near}`?"),
                         None => format!(
@@ -580,7 +580,7 @@ impl Problem {
                             list(
                                 &crate::membership::SHAPES
                                     .iter()
-                                    .map(|(n, _)| n.to_string())
+                                    .map(|row| row.bbfm.to_string())
                                     .collect::<Vec<_>>()
                             )
                         ),

@@ -2,7 +2,10 @@
 //! language (t-norms, s-norms, hedges, defuzzifiers, weighted types, fusion
 //! strategies, tie-breaks, combine modes) with its formula, its values and
 //! one table of its names in bbfm, fuzzylite, FCL and MATLAB
-//! ([`Vocabulary`]). A leaf beside `membership` (the shapes): lowering,
+//! ([`Vocabulary`]), and the shapes' table (`SHAPES`: each shape's name and
+//! parameter order in bbfm, fuzzylite and MATLAB), which lives with their
+//! formulas in `membership` and is re-exported here. A leaf beside
+//! `membership`: lowering,
 //! diagnostics, the importers and exporters and the engine all read these,
 //! and nothing here knows any of them.
 
@@ -13,6 +16,7 @@ mod norm;
 mod vocabulary;
 mod weighted;
 
+pub use crate::membership::{Foreign, SHAPES, ShapeRow, fuzzylite_row, matlab_row, shape_row};
 pub use defuzzifier::{
     Defuzzifier, MAXIMUM_TOLERANCE, fuzzylite_defuzzify, fuzzylite_defuzzify_within,
     fuzzylite_degree, weighted_defuzzify,

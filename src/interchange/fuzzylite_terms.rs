@@ -2,7 +2,7 @@
 //! FLL `term:` line and an FCL `TERM` in fuzzylite's dialect say, read by
 //! `fll` and `fcl` and written by both their writers.
 
-use crate::membership::Shape;
+use crate::membership::{Shape, fuzzylite_row, shape_row};
 
 /// Why an FLL term could not become a shape.
 #[derive(Debug, PartialEq)]
@@ -15,19 +15,18 @@ pub enum TermError {
     Height,
 }
 
-/// The shape of `term: NAME SHAPE PARAMS...` in fuzzylite's parameter order.
+/// The shape of `term: NAME SHAPE PARAMS...` in fuzzylite's parameter order
+/// (the class and order from `membership::SHAPES`). `Linear` is read by
+/// `linear`, which needs the engine's input count.
 pub fn shape(name: &str, p: &[f64]) -> Result<Shape, TermError> {
     if name == "Discrete" {
         return discrete(p);
     }
-    let arity = match name {
-        "Constant" => 1,
-        "Rectangle" | "Gaussian" | "Sigmoid" | "SShape" | "ZShape" | "Ramp" | "Cosine"
-        | "Concave" | "Spike" | "Binary" | "SemiEllipse" | "Arc" => 2,
-        "Triangle" | "Bell" => 3,
-        "Trapezoid" | "GaussianProduct" | "SigmoidDifference" | "SigmoidProduct" | "PiShape" => 4,
-        _ => return Err(TermError::Unsupported),
-    };
+    let row = fuzzylite_row(name)
+        .filter(|row| row.bbfm != "linear")
+        .ok_or(TermError::Unsupported)?;
+    let foreign = row.fuzzylite.ok_or(TermError::Unsupported)?;
+    let arity = row.parameters.len();
     let height_given = name != "Constant" && p.len() == arity + 1;
     if p.len() != arity && !height_given {
         return Err(TermError::Arity(arity));
@@ -35,97 +34,7 @@ pub fn shape(name: &str, p: &[f64]) -> Result<Shape, TermError> {
     if height_given && p[arity] != 1.0 {
         return Err(TermError::Height);
     }
-    Ok(match name {
-        "Constant" => Shape::Constant { value: p[0] },
-        "Rectangle" => Shape::Rectangle {
-            start: p[0],
-            end: p[1],
-        },
-        "Gaussian" => Shape::Gaussian {
-            center: p[0],
-            sigma: p[1],
-        },
-        "Sigmoid" => Shape::Sigmoid {
-            inflection: p[0],
-            slope: p[1],
-        },
-        "SShape" => Shape::SShape {
-            start: p[0],
-            end: p[1],
-        },
-        "ZShape" => Shape::ZShape {
-            start: p[0],
-            end: p[1],
-        },
-        "Ramp" => Shape::Ramp {
-            start: p[0],
-            end: p[1],
-        },
-        "Cosine" => Shape::Cosine {
-            center: p[0],
-            width: p[1],
-        },
-        "Concave" => Shape::Concave {
-            inflection: p[0],
-            end: p[1],
-        },
-        "Spike" => Shape::Spike {
-            center: p[0],
-            width: p[1],
-        },
-        "Binary" => Shape::Binary {
-            start: p[0],
-            direction: p[1],
-        },
-        "SemiEllipse" => Shape::SemiEllipse {
-            start: p[0],
-            end: p[1],
-        },
-        "Arc" => Shape::Arc {
-            start: p[0],
-            end: p[1],
-        },
-        "Triangle" => Shape::Triangle {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-        },
-        "Bell" => Shape::Bell {
-            center: p[0],
-            width: p[1],
-            slope: p[2],
-        },
-        "Trapezoid" => Shape::Trapezoid {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-            d: p[3],
-        },
-        "GaussianProduct" => Shape::GaussianProduct {
-            center_a: p[0],
-            sigma_a: p[1],
-            center_b: p[2],
-            sigma_b: p[3],
-        },
-        "SigmoidDifference" => Shape::SigmoidDifference {
-            left: p[0],
-            rising: p[1],
-            falling: p[2],
-            right: p[3],
-        },
-        "SigmoidProduct" => Shape::SigmoidProduct {
-            left: p[0],
-            rising: p[1],
-            falling: p[2],
-            right: p[3],
-        },
-        _ => Shape::PiShape {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-            d: p[3],
-        },
-    })
+    Shape::from_call(row.bbfm, &foreign.to_bbfm(&p[..arity])).map_err(|_| TermError::Unsupported)
 }
 
 /// `Linear c1 ... cn [k]` of an engine with `inputs` input variables: one
@@ -148,56 +57,10 @@ pub fn linear(p: &[f64], inputs: usize) -> Result<Shape, TermError> {
 }
 
 /// fuzzylite's class name and parameter order of a shape (`shape`'s
-/// inverse); `None` for a shape fuzzylite has not.
+/// inverse); `None` for a shape fuzzylite has not (the singleton).
 pub fn written(shape: &Shape) -> Option<(&'static str, Vec<f64>)> {
-    Some(match *shape {
-        Shape::Constant { value } => ("Constant", vec![value]),
-        Shape::Rectangle { start, end } => ("Rectangle", vec![start, end]),
-        Shape::Gaussian { center, sigma } => ("Gaussian", vec![center, sigma]),
-        Shape::Sigmoid { slope, inflection } => ("Sigmoid", vec![inflection, slope]),
-        Shape::SShape { start, end } => ("SShape", vec![start, end]),
-        Shape::ZShape { start, end } => ("ZShape", vec![start, end]),
-        Shape::Ramp { start, end } => ("Ramp", vec![start, end]),
-        Shape::Cosine { center, width } => ("Cosine", vec![center, width]),
-        Shape::Concave { inflection, end } => ("Concave", vec![inflection, end]),
-        Shape::Spike { center, width } => ("Spike", vec![center, width]),
-        Shape::Binary { start, direction } => ("Binary", vec![start, direction]),
-        Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
-        Shape::Bell {
-            center,
-            width,
-            slope,
-        } => ("Bell", vec![center, width, slope]),
-        Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
-        Shape::GaussianProduct {
-            center_a,
-            sigma_a,
-            center_b,
-            sigma_b,
-        } => (
-            "GaussianProduct",
-            vec![center_a, sigma_a, center_b, sigma_b],
-        ),
-        Shape::SigmoidDifference {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidDifference", vec![left, rising, falling, right]),
-        Shape::SigmoidProduct {
-            left,
-            rising,
-            falling,
-            right,
-        } => ("SigmoidProduct", vec![left, rising, falling, right]),
-        Shape::PiShape { a, b, c, d } => ("PiShape", vec![a, b, c, d]),
-        Shape::Discrete { .. } => ("Discrete", shape.parameters()),
-        Shape::SemiEllipse { start, end } => ("SemiEllipse", vec![start, end]),
-        Shape::Arc { start, end } => ("Arc", vec![start, end]),
-        Shape::Linear { .. } => ("Linear", shape.parameters()),
-        // fuzzylite has no singleton membership function.
-        Shape::Singleton { .. } => return None,
-    })
+    let foreign = shape_row(shape.name())?.fuzzylite?;
+    Some((foreign.name, foreign.from_bbfm(&shape.parameters())))
 }
 
 /// `Discrete x1 y1 x2 y2 ... [height]`: pairs, with an odd last number the height.

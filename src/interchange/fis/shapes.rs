@@ -8,7 +8,7 @@
 //! per input in input order, then the constant (`a1 x1 + ... + an xn + c`);
 //! whether n is the number of inputs is for `finish` to say.
 
-use crate::membership::Shape;
+use crate::membership::{Shape, matlab_row};
 
 /// Why a MATLAB membership function could not become a shape.
 #[derive(Debug, PartialEq)]
@@ -24,13 +24,11 @@ pub enum MfError {
     Unsupported(&'static str),
 }
 
-/// The shape of `'name':'KIND',[p...]`.
+/// The shape of `'name':'KIND',[p...]`: MATLAB's name and parameter order
+/// from `membership::SHAPES`, and the cases where MATLAB's function is not
+/// the shape's (ramps for `linsmf`/`linzmf`, steps where `a >= b`).
 pub fn shape(kind: &str, p: &[f64]) -> Result<Shape, MfError> {
-    let arity = match kind {
-        "constant" => 1,
-        "gaussmf" | "sigmf" | "smf" | "zmf" | "linsmf" | "linzmf" => 2,
-        "trimf" | "gbellmf" => 3,
-        "trapmf" | "gauss2mf" | "dsigmf" | "psigmf" | "pimf" => 4,
+    match kind {
         "linear" => {
             let Some((&constant, coefficients)) = p.split_last() else {
                 return Err(MfError::EmptyLinear);
@@ -40,93 +38,43 @@ pub fn shape(kind: &str, p: &[f64]) -> Result<Shape, MfError> {
                 constant,
             });
         }
-        _ => return Err(MfError::Unknown),
-    };
-    if p.len() != arity {
-        return Err(MfError::Arity(arity));
+        "linsmf" | "linzmf" if p.len() != 2 => return Err(MfError::Arity(2)),
+        "linsmf" | "linzmf" => return linear_shoulder(kind == "linsmf", p[0], p[1]),
+        _ => {}
     }
-    Ok(match kind {
-        "constant" => Shape::Constant { value: p[0] },
-        "gaussmf" => Shape::Gaussian {
-            sigma: p[0],
-            center: p[1],
-        },
-        "sigmf" => Shape::Sigmoid {
-            slope: p[0],
-            inflection: p[1],
-        },
+    let (row, foreign) = matlab_row(kind)
+        .and_then(|row| Some((row, row.matlab?)))
+        .ok_or(MfError::Unknown)?;
+    if p.len() != row.parameters.len() {
+        return Err(MfError::Arity(row.parameters.len()));
+    }
+    match kind {
         // MATLAB switches smf and zmf to a step when a >= b, at (a + b) / 2;
         // bbfm's splines step at a: no shape has MATLAB's values there.
         "smf" | "zmf" if p[0] >= p[1] => return Err(MfError::Unsupported("a >= b")),
-        "smf" => Shape::SShape {
-            start: p[0],
-            end: p[1],
-        },
-        "zmf" => Shape::ZShape {
-            start: p[0],
-            end: p[1],
-        },
-        "linsmf" | "linzmf" => linear_shoulder(kind == "linsmf", p[0], p[1])?,
-        "trimf" => Shape::Triangle {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-        },
-        "gbellmf" => Shape::Bell {
-            width: p[0],
-            slope: p[1],
-            center: p[2],
-        },
-        "trapmf" => Shape::Trapezoid {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-            d: p[3],
-        },
-        "gauss2mf" => Shape::GaussianProduct {
-            sigma_a: p[0],
-            center_a: p[1],
-            sigma_b: p[2],
-            center_b: p[3],
-        },
-        "dsigmf" => Shape::SigmoidDifference {
-            rising: p[0],
-            left: p[1],
-            falling: p[2],
-            right: p[3],
-        },
-        "psigmf" => Shape::SigmoidProduct {
-            rising: p[0],
-            left: p[1],
-            falling: p[2],
-            right: p[3],
-        },
         // pimf is smf(a, b) times zmf(c, d), with the same step cases.
-        _ if p[0] >= p[1] || p[2] >= p[3] => {
+        "pimf" if p[0] >= p[1] || p[2] >= p[3] => {
             return Err(MfError::Unsupported("a >= b or c >= d"));
         }
-        _ => Shape::PiShape {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-            d: p[3],
-        },
-    })
+        _ => {}
+    }
+    Shape::from_call(row.bbfm, &foreign.to_bbfm(p)).map_err(|_| MfError::Unknown)
 }
 
 /// For each of the `count` parameters of the shape (in `Shape::parameters`
 /// order), its position in MATLAB's parameter list, so each keeps the place
 /// it was written.
 pub fn written_position(kind: &str, count: usize) -> Vec<usize> {
-    let reordered: &[usize] = match kind {
-        "gaussmf" | "linzmf" => &[1, 0],
-        "gbellmf" => &[2, 0, 1],
-        "gauss2mf" => &[1, 0, 3, 2],
-        "dsigmf" | "psigmf" => &[1, 0, 2, 3],
-        // `linear` (any length) and the rest keep MATLAB's order.
-        _ => return (0..count).collect(),
-    };
-    reordered[..count].to_vec()
+    match kind {
+        // A falling ramp is written from its 0 end: `linzmf [a b]` is `ramp(b, a)`.
+        "linzmf" => vec![1, 0],
+        _ => match matlab_row(kind).and_then(|row| row.matlab) {
+            Some(foreign) if foreign.order.len() == count || foreign.order.is_empty() => {
+                foreign.written_positions(count)
+            }
+            _ => (0..count).collect(),
+        },
+    }
 }
 
 /// MATLAB's `linsmf` (0 up to a, 1 from b) and `linzmf` (1 up to a, 0

@@ -54,10 +54,8 @@ impl Lowering {
                     lowered.poisoned.insert(def.name.text.clone());
                 }
                 Err(ShapeError::Arity { .. }) => {
-                    let parameters = crate::membership::SHAPES
-                        .iter()
-                        .find(|(n, _)| *n == def.shape.text)
-                        .map(|(_, p)| p.to_vec())
+                    let parameters = crate::membership::shape_row(&def.shape.text)
+                        .map(|row| row.parameters.to_vec())
                         .unwrap_or_default();
                     self.error(
                         Problem::ShapeArity {
