@@ -53,8 +53,8 @@ fn decide(c: &mut Criterion) {
     );
 }
 
-/// One decision of the extended controller (`rules/bbfm-plus.bbfm`: 7
-/// behaviours, 10 inputs, 3 outputs), wall-following in a trap.
+/// One decision of the extended controller (`rules/bbfm-plus.bbfm`: 8
+/// behaviours, 22 inputs, 3 outputs), wall-following in a trap.
 fn decide_extended(c: &mut Criterion) {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/rules/bbfm-plus.bbfm");
     let file = SourceFile::new(
@@ -63,8 +63,13 @@ fn decide_extended(c: &mut Criterion) {
     );
     let (_, tables) = bbfm::frontend::build(&file).expect("the extended controller compiles");
     let mut engine = Engine::new(tables);
-    // d_f_hold d_3_hold d_6_hold d_l d_r alpha rho omega_prev follow_prev stall_s
-    let inputs = [0.6, 0.3, 2.0, 1.5, 0.35, 2.4, 4.0, 0.2, 0.75, 6.0];
+    // d_f_hold d_3_hold d_6_hold, d_1 ... d_8, rho_gap, d_l d_r d_l_hold d_r_hold,
+    // alpha rho omega_prev u_prev follow_prev stall_s
+    let inputs = [
+        0.6, 0.3, 2.0, 0.35, 0.35, 0.3, 0.6, 0.6, 2.0, 1.5, 1.8, 1.0, 1.5, 0.35, 1.5, 0.35, 2.4,
+        4.0, 0.2, 0.5, 0.75, 6.0,
+    ];
+    assert!(engine.decide(&inputs).is_ok(), "the inputs fit the file");
     c.bench_function(
         "decide rules/bbfm-plus.bbfm (one situation, trace off)",
         |b| {

@@ -75,9 +75,27 @@ fn the_extended_controller_lints_with_only_its_explained_warnings() {
     assert_eq!(
         codes_and_messages(&diagnostics),
         [
+            ("L008", "term `M` of `d_l_hold` is used by no rule"),
+            ("L008", "term `M` of `d_r_hold` is used by no rule"),
             ("L008", "term `F` of `d_f_hold` is used by no rule"),
+            ("L008", "term `F` of `d_l_hold` is used by no rule"),
+            ("L008", "term `F` of `d_r_hold` is used by no rule"),
             ("L008", "term `F` of `d_3_hold` is used by no rule"),
             ("L008", "term `F` of `d_6_hold` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_1` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_2` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_3` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_4` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_5` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_6` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_7` is used by no rule"),
+            ("L008", "term `BLOCKED` of `d_8` is used by no rule"),
+            ("L008", "term `LARGE` of `rho_gap` is used by no rule"),
+            (
+                "L013",
+                "term `SEC1` of `alpha` lies at -2.2688, left of `BESIDE_L` declared before it at 3.1259"
+            ),
+            ("L008", "term `MOVING` of `u_prev` is used by no rule"),
             ("L008", "term `SHORT` of `stall_s` is used by no rule"),
             ("L008", "term `NONE` of `follow` is used by no rule"),
         ],

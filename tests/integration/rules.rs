@@ -86,9 +86,12 @@ fn decisions_of_the_paper_controller_on_a_fixed_grid() {
 }
 
 /// The extended controller's grid: the front (held), both sides (the
-/// diagonals read like their side), the target in five directions, near or
-/// far, the previous turn, and escape's memory (none, or following a wall on
-/// either side after 10 s without progress): 4 * 3 * 3 * 5 * 2 * 3 * 3 = 3240.
+/// diagonals and the single sonars read like their side or the front, held
+/// like raw), the target in five directions, near or far, the previous turn
+/// (turning hard from a stop, or going straight at 0.5 m/s), and escape's
+/// memory (none; following a wall on the right after 10 s without progress,
+/// as near as ever; on the left, 2 m farther than the best):
+/// 4 * 3 * 3 * 5 * 2 * 3 * 3 = 3240.
 #[test]
 fn decisions_of_the_extended_controller_on_a_fixed_grid() {
     let (controller, tables) = build("rules/bbfm-plus.bbfm");
@@ -99,19 +102,32 @@ fn decisions_of_the_extended_controller_on_a_fixed_grid() {
             "d_f_hold",
             "d_3_hold",
             "d_6_hold",
+            "d_1",
+            "d_2",
+            "d_3",
+            "d_4",
+            "d_5",
+            "d_6",
+            "d_7",
+            "d_8",
+            "rho_gap",
             "d_l",
             "d_r",
+            "d_l_hold",
+            "d_r_hold",
             "alpha",
             "rho",
             "omega_prev",
+            "u_prev",
             "follow_prev",
             "stall_s"
         ],
         "the grid assumes this input order"
     );
     let mut engine = Engine::new(tables);
-    let mut text =
-        String::from("d_f   d_l   d_r   alpha rho  w_prev follow stall ->  u      omega  follow\n");
+    let mut text = String::from(
+        "d_f   d_l   d_r   alpha rho  w_prev follow stall gap ->  u      omega  follow\n",
+    );
     let mut count = 0;
     for d_f in [0.08, 0.3, 0.7, 2.0] {
         for d_l in [0.08, 0.3, 2.0] {
@@ -119,9 +135,13 @@ fn decisions_of_the_extended_controller_on_a_fixed_grid() {
                 for alpha in [-2.5, -0.5, 0.0, 0.5, 2.5] {
                     for rho in [0.2, 5.0] {
                         for omega_prev in [-1.5, 0.0, 1.5] {
-                            for (follow, stall) in [(0.0, 0.0), (1.0, 10.0), (-1.0, 10.0)] {
+                            let memories = [(0.0, 0.0, 0.0), (1.0, 10.0, 0.0), (-1.0, 10.0, 2.0)];
+                            for (follow, stall, gap) in memories {
+                                let u_prev = if omega_prev == 0.0 { 0.5 } else { 0.0 };
                                 let point = [
-                                    d_f, d_r, d_l, d_l, d_r, alpha, rho, omega_prev, follow, stall,
+                                    d_f, d_r, d_l, d_r, d_r, d_r, d_f, d_f, d_l, d_l, d_l, gap,
+                                    d_l, d_r, d_l, d_r, alpha, rho, omega_prev, u_prev, follow,
+                                    stall,
                                 ];
                                 let decision = engine.decide(&point).expect("valid inputs");
                                 let plain = bbfm::reference::decide(&controller, &point)
@@ -134,7 +154,7 @@ fn decisions_of_the_extended_controller_on_a_fixed_grid() {
                                 count += 1;
                                 let _ = writeln!(
                                     text,
-                                    "{d_f:<5} {d_l:<5} {d_r:<5} {alpha:<5} {rho:<4} {omega_prev:<6} {follow:<6} {stall:<5} ->  {:<6.2} {:<6.2} {:.2}",
+                                    "{d_f:<5} {d_l:<5} {d_r:<5} {alpha:<5} {rho:<4} {omega_prev:<6} {follow:<6} {stall:<5} {gap:<3} ->  {:<6.2} {:<6.2} {:.2}",
                                     decision[0], decision[1], decision[2]
                                 );
                             }
