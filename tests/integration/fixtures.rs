@@ -32,7 +32,7 @@ fn every_broken_file_reports_exactly_its_defects() {
 }
 
 #[test]
-fn there_are_at_least_25_single_defect_fixtures_covering_every_code() {
+fn every_registered_code_is_triggered_by_a_fixture_or_a_test() {
     let files = super::common::files_with_extension("tests/data/check", "bbfm");
     assert!(files.len() >= 26, "{}", files.len());
     let mut covered: Vec<String> = files
@@ -42,24 +42,30 @@ fn there_are_at_least_25_single_defect_fixtures_covering_every_code() {
         .collect();
     covered.sort();
     covered.dedup();
-    // Every code of the rule language (E00xx-E02xx in the registry) has a
-    // fixture, or an integration test that triggers it and asserts its code
-    // (E0002, not UTF-8, cannot be a text fixture; the Takagi-Sugeno checks
-    // are tested with the engines they guard).
-    let tests: String = super::common::files_with_extension("tests/integration", "rs")
+    // Every code of the registry is triggered by a test: a fixture that
+    // expects it (`# expect:` here, `% expect:` in FIS files and the like
+    // under tests/data), or an integration test that asserts it (E0002, not
+    // UTF-8, cannot be a text fixture; the Takagi-Sugeno checks are tested
+    // with the engines they guard; E03xx-E05xx in `error_codes`).
+    let mut evidence: String = super::common::files_with_extension("tests/integration", "rs")
         .iter()
         .filter(|f| !f.ends_with("fixtures.rs"))
         .map(|f| std::fs::read_to_string(f).expect("readable"))
         .collect();
-    for code in bbfm::diagnostic::codes::all() {
-        if code.code >= "E0300" {
-            continue;
+    for folder in ["tests/data/fis", "tests/data/fcl", "tests/data/fll"] {
+        for ext in ["fis", "fcl", "fll"] {
+            for f in super::common::files_with_extension(folder, ext) {
+                evidence.push_str(&std::fs::read_to_string(f).unwrap_or_default());
+            }
         }
-        let asserted = tests.contains(&format!("\"{}\"", code.code))
-            || tests.contains(&format!("[{}]", code.code));
+    }
+    for code in bbfm::diagnostic::codes::all() {
+        let asserted = evidence.contains(&format!("\"{}\"", code.code))
+            || evidence.contains(&format!("[{}]", code.code))
+            || evidence.contains(&format!("expect: {}", code.code));
         assert!(
             asserted || covered.iter().any(|c| c == code.code),
-            "no fixture in tests/data/check and no test for {} ({})",
+            "no fixture and no test triggers {} ({})",
             code.code,
             code.name
         );
