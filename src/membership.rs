@@ -115,6 +115,10 @@ pub struct ShapeRow {
     pub fuzzylite: Option<Foreign>,
     /// MATLAB's function (`gaussmf`); `None` where MATLAB has none.
     pub matlab: Option<Foreign>,
+    /// jFuzzyLogic's FCL keyword (`trian`, read ignoring case); `None` where
+    /// it has none or where its function is not a reordering of the shape's
+    /// parameters (its `cosine` and `dsigm`, which the FCL reader converts).
+    pub jfuzzylogic: Option<Foreign>,
 }
 
 /// A shape's name in another tool and the order it writes the parameters.
@@ -177,6 +181,10 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "gaussmf",
             order: &[1, 0],
         }),
+        jfuzzylogic: Some(Foreign {
+            name: "gauss",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "sigmoid",
@@ -187,6 +195,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: Some(Foreign {
             name: "sigmf",
+            order: &[0, 1],
+        }),
+        jfuzzylogic: Some(Foreign {
+            name: "sigm",
             order: &[0, 1],
         }),
     },
@@ -201,6 +213,10 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "trimf",
             order: &[0, 1, 2],
         }),
+        jfuzzylogic: Some(Foreign {
+            name: "trian",
+            order: &[0, 1, 2],
+        }),
     },
     ShapeRow {
         bbfm: "trapezoid",
@@ -211,6 +227,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: Some(Foreign {
             name: "trapmf",
+            order: &[0, 1, 2, 3],
+        }),
+        jfuzzylogic: Some(Foreign {
+            name: "trape",
             order: &[0, 1, 2, 3],
         }),
     },
@@ -225,6 +245,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "zmf",
             order: &[0, 1],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "sshape",
@@ -237,12 +258,14 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "smf",
             order: &[0, 1],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "singleton",
         parameters: &["at"],
         fuzzylite: None,
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "rectangle",
@@ -252,6 +275,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "gaussian_product",
@@ -264,6 +288,10 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "gauss2mf",
             order: &[1, 0, 3, 2],
         }),
+        jfuzzylogic: Some(Foreign {
+            name: "gauss2",
+            order: &[0, 1, 2, 3],
+        }),
     },
     ShapeRow {
         bbfm: "bell",
@@ -274,6 +302,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: Some(Foreign {
             name: "gbellmf",
+            order: &[1, 2, 0],
+        }),
+        jfuzzylogic: Some(Foreign {
+            name: "gbell",
             order: &[1, 2, 0],
         }),
     },
@@ -288,6 +320,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "dsigmf",
             order: &[1, 0, 2, 3],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "sigmoid_product",
@@ -300,6 +333,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "psigmf",
             order: &[1, 0, 2, 3],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "pishape",
@@ -312,6 +346,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "pimf",
             order: &[0, 1, 2, 3],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "ramp",
@@ -321,6 +356,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "cosine",
@@ -330,6 +366,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "concave",
@@ -339,6 +376,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "spike",
@@ -348,6 +386,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "binary",
@@ -357,6 +396,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "constant",
@@ -369,6 +409,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "constant",
             order: &[0],
         }),
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "discrete",
@@ -378,6 +419,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "semi_ellipse",
@@ -387,6 +429,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "arc",
@@ -396,6 +439,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         matlab: None,
+        jfuzzylogic: None,
     },
     ShapeRow {
         bbfm: "linear",
@@ -408,6 +452,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "linear",
             order: &[],
         }),
+        jfuzzylogic: None,
     },
 ];
 
@@ -421,6 +466,14 @@ pub fn fuzzylite_row(class: &str) -> Option<&'static ShapeRow> {
     SHAPES
         .iter()
         .find(|row| row.fuzzylite.is_some_and(|f| f.name == class))
+}
+
+/// The row of jFuzzyLogic's FCL shape keyword `keyword` (any case).
+pub fn jfuzzylogic_row(keyword: &str) -> Option<&'static ShapeRow> {
+    SHAPES.iter().find(|row| {
+        row.jfuzzylogic
+            .is_some_and(|j| j.name.eq_ignore_ascii_case(keyword))
+    })
 }
 
 /// The row of MATLAB's membership function `name`.
@@ -1017,7 +1070,10 @@ mod tests {
     #[test]
     fn foreign_orders_are_permutations_that_read_back() {
         for row in SHAPES {
-            for foreign in [row.fuzzylite, row.matlab].into_iter().flatten() {
+            for foreign in [row.fuzzylite, row.matlab, row.jfuzzylogic]
+                .into_iter()
+                .flatten()
+            {
                 if foreign.order.is_empty() {
                     continue;
                 }

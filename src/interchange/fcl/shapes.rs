@@ -28,7 +28,7 @@
 use super::lex::{Kind, Token};
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::interchange::fuzzylite_terms::{self, TermError};
-use crate::membership::Shape;
+use crate::membership::{Shape, jfuzzylogic_row};
 use crate::source::Span;
 
 /// A term's shape and the span of each parameter as written.
@@ -77,8 +77,7 @@ pub fn parse(definition: &[Token], whole: Span, inputs: usize) -> Result<ParsedS
             first.span,
         ));
     }
-    let jfuzzylogic_keyword =
-        JFUZZYLOGIC_SHAPES.contains(&keyword.as_str()) && first.text != "Cosine";
+    let jfuzzylogic_keyword = is_jfuzzylogic(&keyword) && first.text != "Cosine";
     let linear = first.text == "Linear";
     if !jfuzzylogic_keyword
         && !linear
@@ -146,60 +145,36 @@ fn arity(name: &Token, expected: usize, found: usize, whole: Span) -> Diagnostic
     )
 }
 
-/// jFuzzyLogic's shape keywords (lower case).
-const JFUZZYLOGIC_SHAPES: &[&str] = &[
-    "trian", "trape", "gauss", "gauss2", "gbell", "sigm", "dsigm", "cosine",
-];
+/// Whether `keyword` (any case) is one of jFuzzyLogic's shapes: those of
+/// `membership::SHAPES`' jFuzzyLogic column, and the two it defines
+/// differently from any shape, converted here.
+fn is_jfuzzylogic(keyword: &str) -> bool {
+    jfuzzylogic_row(keyword).is_some() || keyword == "cosine" || keyword == "dsigm"
+}
 
-/// A jFuzzyLogic shape; `name` is one of `JFUZZYLOGIC_SHAPES`.
+/// A jFuzzyLogic shape; `name` is one `is_jfuzzylogic` accepts.
 fn jfuzzylogic(name: &Token, p: &[f64], whole: Span) -> Result<Shape, Diagnostic> {
     let keyword = name.text.to_ascii_lowercase();
-    let expected = match keyword.as_str() {
-        "trian" | "gbell" => 3,
-        "trape" | "gauss2" | "dsigm" => 4,
+    let row = jfuzzylogic_row(&keyword)
+        .and_then(|row| Some((row.bbfm, row.parameters.len(), row.jfuzzylogic?)));
+    let expected = match (&row, keyword.as_str()) {
+        (Some((_, count, _)), _) => *count,
+        (None, "dsigm") => 4,
         _ => 2,
     };
     if p.len() != expected {
         return Err(arity(name, expected, p.len(), whole));
     }
-    Ok(match keyword.as_str() {
-        "trian" => Shape::Triangle {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-        },
-        "trape" => Shape::Trapezoid {
-            a: p[0],
-            b: p[1],
-            c: p[2],
-            d: p[3],
-        },
-        "gauss" => Shape::Gaussian {
-            center: p[0],
-            sigma: p[1],
-        },
-        "gauss2" => Shape::GaussianProduct {
-            center_a: p[0],
-            sigma_a: p[1],
-            center_b: p[2],
-            sigma_b: p[3],
-        },
-        "gbell" => Shape::Bell {
-            center: p[2],
-            width: p[0],
-            slope: p[1],
-        },
-        "sigm" => Shape::Sigmoid {
-            slope: p[0],
-            inflection: p[1],
-        },
+    match (row, keyword.as_str()) {
+        (Some((shape, _, order)), _) => Shape::from_call(shape, &order.to_bbfm(p))
+            .map_err(|_| unsupported(format!("the term shape `{}`", name.text), name.span)),
         // jFuzzyLogic's (1 + cos(pi (x - offset) / net_max)) / 2 within net_max of offset.
-        "cosine" => Shape::Cosine {
+        (None, "cosine") => Ok(Shape::Cosine {
             center: p[1],
             width: 2.0 * p[0],
-        },
-        _ => dsigm(p, whole)?,
-    })
+        }),
+        _ => dsigm(p, whole),
+    }
 }
 
 /// jFuzzyLogic's `dsigm` is max(s1 - s2, 0), fuzzylite's difference |s1 - s2|:
