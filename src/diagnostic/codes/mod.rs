@@ -75,6 +75,11 @@ mod tests {
                 "{}",
                 code.code
             );
+            assert!(
+                code.doc.contains("Example: "),
+                "{} has no example",
+                code.code
+            );
             assert_eq!(find(code.name), Some(*code));
             assert_eq!(find(&code.code.to_lowercase()), Some(*code));
         }

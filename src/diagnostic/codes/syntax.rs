@@ -13,7 +13,7 @@ pub const CODES: &[Code] = &[
         code: "E0002",
         name: "not-utf8",
         summary: "the file is not UTF-8 text",
-        doc: "Rule files are plain UTF-8 text. A byte that is not valid UTF-8 usually means a binary or a file saved in another encoding; re-save it as UTF-8.",
+        doc: "Rule files are plain UTF-8 text. A byte that is not valid UTF-8 usually means a binary or a file saved in another encoding; re-save it as UTF-8.\n\nExample: a rule file saved as UTF-16 by an editor.",
     },
     Code {
         code: "E0003",
