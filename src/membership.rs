@@ -102,9 +102,9 @@ pub enum ShapeError {
 
 /// One shape of the vocabulary: its name and parameters in the language,
 /// and its name and parameter order in fuzzylite (FLL, and FCL in
-/// fuzzylite's dialect) and in MATLAB's FIS. Every reader and writer of a
-/// term reads this one table (`fuzzy` re-exports it beside the other enums'
-/// name tables).
+/// fuzzylite's dialect), jFuzzyLogic's FCL and MATLAB's FIS. Every reader
+/// and writer of a term reads this one table (the other enums' name tables
+/// are `fuzzy`'s).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ShapeRow {
     /// The language's name (`gaussian`).

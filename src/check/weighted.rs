@@ -4,7 +4,7 @@
 //! must be inferable, and a Tsukamoto output's terms monotonic.
 
 use crate::diagnostic::{Diagnostic, Problem};
-use crate::fuzzy::{Vocabulary, WeightedType};
+use crate::fuzzy::{Strategy, Vocabulary, WeightedType};
 use crate::ir::{Controller, Fusion, Variable};
 use crate::membership::Shape;
 
@@ -62,7 +62,7 @@ pub fn check(controller: &Controller, diagnostics: &mut Vec<Diagnostic>) {
                             Problem::WeightedOutsideAggregate {
                                 output: output.name.clone(),
                                 defuzzifier: method.name(),
-                                fusion: "blend",
+                                fusion: Strategy::Blend,
                             }
                             .at(output.span),
                         );

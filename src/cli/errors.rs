@@ -1,6 +1,6 @@
-//! The one place the CLI words an error that is not a diagnostic of a file
-//! (those are rendered by `render`): `error: MESSAGE`, and under it
-//! `  = help: HELP` when the message carries one, as rendered diagnostics
+//! The one place the CLI prints an error that is not a diagnostic of a file
+//! (those are rendered by `render`): `error: MESSAGE`, where a message that
+//! has a help line carries it as `\n  = help: HELP`, as rendered diagnostics
 //! write theirs. Reached through `fail!`.
 
 use std::fmt::Display;

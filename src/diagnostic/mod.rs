@@ -357,7 +357,7 @@ pub enum Problem {
     WeightedOutsideAggregate {
         output: String,
         defuzzifier: &'static str,
-        fusion: &'static str,
+        fusion: Strategy,
     },
     /// A weighted output of Automatic type whose rules conclude on terms of
     /// two kinds (pyfuzzylite cannot infer its type).
@@ -700,7 +700,7 @@ impl Problem {
             } => (
                 format!("`{statement}` does not belong in a `{strategy}` fusion"),
                 format!("not a setting of `{strategy}`"),
-                Some(format!("a {strategy} fusion takes {}", strategy.settings())),
+                Some(strategy.settings().to_string()),
             ),
             UnknownCombine { name } => (
                 format!("unknown combine mode `{name}`"),

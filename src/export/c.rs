@@ -171,7 +171,7 @@ impl Sizes {
 
 fn preamble(tables: &Tables, options: &Options, sizes: &Sizes, table_bytes: usize) -> String {
     let fusion = match &tables.blend {
-        None => "lexicographic".to_string(),
+        None => crate::fuzzy::Strategy::Lexicographic.to_string(),
         Some(blend) => format!("blend, combine {}", blend.combine.name()),
     };
     let p = &options.prefix;

@@ -46,7 +46,7 @@ impl Defuzzifier {
     ];
 
     /// The weighted defuzzifiers of an imported engine, which the blend's
-    /// `defuzzify` does not accept (they are not in `ALL`).
+    /// `defuzzify` does not accept (`is_weighted`), and which are not in `ALL`.
     pub const WEIGHTED: [Defuzzifier; 2] = [Defuzzifier::WeightedAverage, Defuzzifier::WeightedSum];
 
     /// Whether this is a weighted defuzzifier, which needs no sampled set.

@@ -17,9 +17,9 @@ pub enum Strategy {
 impl Vocabulary for Strategy {
     const WHAT: &'static str = "fusion strategy";
     const TABLE: &'static [(Strategy, Names)] = &[
-        (Strategy::Lexicographic, Names::two("lexicographic", "-")),
-        (Strategy::Blend, Names::two("blend", "-")),
-        (Strategy::Aggregate, Names::two("aggregate", "Engine")),
+        (Strategy::Lexicographic, Names::only("lexicographic")),
+        (Strategy::Blend, Names::only("blend")),
+        (Strategy::Aggregate, Names::only("aggregate")),
     ];
 }
 
@@ -39,13 +39,15 @@ impl Strategy {
         }
     }
 
-    /// The settings a fusion block of this strategy takes, for help lines.
+    /// What a fusion block of this strategy takes, as a help line.
     pub fn settings(self) -> &'static str {
         match self {
-            Strategy::Lexicographic => "`priority`, `tolerance` and `tiebreak`",
-            Strategy::Blend => "`context`, `combine` and `defuzzify`",
+            Strategy::Lexicographic => {
+                "a lexicographic fusion takes `priority`, `tolerance` and `tiebreak`"
+            }
+            Strategy::Blend => "a blend fusion takes `context`, `combine` and `defuzzify`",
             Strategy::Aggregate => {
-                "per output, `aggregation`, `defuzzify`, `weighted`, `activation`, `tolerance`, `default` and `lock`"
+                "an aggregate fusion takes, per output, `aggregation`, `defuzzify`, `weighted`, `activation`, `tolerance`, `default` and `lock`"
             }
         }
     }
@@ -66,13 +68,13 @@ pub enum TieBreak {
 impl Vocabulary for TieBreak {
     const WHAT: &'static str = "tie-break";
     const TABLE: &'static [(TieBreak, Names)] = &[
-        (TieBreak::Largest, Names::two("largest", "-")),
-        (TieBreak::Smallest, Names::two("smallest", "-")),
+        (TieBreak::Largest, Names::only("largest")),
+        (TieBreak::Smallest, Names::only("smallest")),
         (
             TieBreak::SmallestMagnitude,
-            Names::two("smallest_magnitude", "-"),
+            Names::only("smallest_magnitude"),
         ),
-        (TieBreak::Middle, Names::two("middle", "-")),
+        (TieBreak::Middle, Names::only("middle")),
     ];
 }
 
@@ -99,8 +101,8 @@ pub enum Combine {
 impl Vocabulary for Combine {
     const WHAT: &'static str = "combine mode";
     const TABLE: &'static [(Combine, Names)] = &[
-        (Combine::Sets, Names::two("sets", "-")),
-        (Combine::Values, Names::two("values", "-")),
+        (Combine::Sets, Names::only("sets")),
+        (Combine::Values, Names::only("values")),
     ];
 }
 

@@ -2,8 +2,8 @@
 //! and MATLAB call each value. Parsing, diagnostics, the importers and the
 //! exporters all read these tables, so a name is written once.
 
-/// The names of one value in each format. The first FCL and MATLAB name is
-/// the one bbfm writes; every listed name is read.
+/// The names of one value in each format. The first FCL name is the one bbfm
+/// writes; every listed name is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Names {
     /// The rule language's word (`algebraic_product`).
@@ -21,6 +21,12 @@ pub struct Names {
 }
 
 impl Names {
+    /// A word of the language alone: no other tool names this value (its
+    /// foreign names are empty, and no foreign name finds it).
+    pub const fn only(bbfm: &'static str) -> Names {
+        Names::two(bbfm, "")
+    }
+
     /// Only a language name and fuzzylite's (no FCL or MATLAB spelling).
     pub const fn two(bbfm: &'static str, fuzzylite: &'static str) -> Names {
         Names {
@@ -67,7 +73,7 @@ pub trait Vocabulary: Copy + PartialEq + Sized + 'static {
     fn from_fuzzylite_name(name: &str) -> Option<Self> {
         Self::TABLE
             .iter()
-            .find(|(_, n)| n.fuzzylite == name)
+            .find(|(_, n)| !n.fuzzylite.is_empty() && n.fuzzylite == name)
             .map(|(v, _)| *v)
     }
 
@@ -90,10 +96,6 @@ pub trait Vocabulary: Copy + PartialEq + Sized + 'static {
             })
             .map(|(v, _)| *v)
             .or_else(|| Self::from_fuzzylite_name(name))
-    }
-
-    fn matlab_name(self) -> Option<&'static str> {
-        self.names().matlab.first().copied()
     }
 
     fn from_matlab_name(name: &str) -> Option<Self> {

@@ -25,7 +25,8 @@
 //!   `ACT : ...`, `ACCU : ...` (IEC and jFuzzyLogic put it here: it sets the
 //!   aggregation of every output the block concludes on), `ENABLED : TRUE`,
 //!   `RULE label : IF ... THEN ... [WITH w];` (`rules`).
-//! - Norms: `names`. Comments: `(* *)`, `/* */`, `//` and fuzzylite's `#`.
+//! - Norms and defuzzifiers: `fuzzy::Vocabulary::from_fcl_name` (and `names`
+//!   for the METHOD bbfm lacks). Comments: `(* *)`, `/* */`, `//` and fuzzylite's `#`.
 //!   Keywords ignore case, names do not. `;` may be left out at the end of
 //!   a line, as fuzzylite writes rules.
 //!

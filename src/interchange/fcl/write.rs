@@ -12,7 +12,7 @@
 //! no resolution; bbfm and pyfuzzylite read 1000), names FCL cannot write.
 
 use super::DEFAULT_RESOLUTION;
-use crate::fuzzy::{Vocabulary, WeightedType};
+use crate::fuzzy::{Hedge, Vocabulary, WeightedType};
 use crate::interchange::fuzzylite_terms;
 use crate::interchange::refusal::{About, Refusal};
 use crate::ir::{Antecedent, Controller, Fusion, Term, Variable};
@@ -291,7 +291,8 @@ fn condition(
     })
 }
 
-/// The words an FCL reader takes for keywords wherever a name stands.
+/// The words an FCL reader takes for keywords wherever a name stands (and
+/// the hedges, from the vocabulary).
 const RESERVED: &[&str] = &[
     "IF",
     "THEN",
@@ -314,10 +315,6 @@ const RESERVED: &[&str] = &[
     "NAN",
     "INF",
     "ANY",
-    "VERY",
-    "SOMEWHAT",
-    "EXTREMELY",
-    "SELDOM",
     "FUZZIFY",
     "DEFUZZIFY",
     "RULEBLOCK",
@@ -342,7 +339,9 @@ fn check_name(name: &str, place: &str, about: Option<About>, errors: &mut Vec<Re
             about.clone(),
             format!("{place}: the name `{name}` is not an FCL identifier (letters, digits, `_`)"),
         ));
-    } else if RESERVED.iter().any(|r| r.eq_ignore_ascii_case(name)) {
+    } else if RESERVED.iter().any(|r| r.eq_ignore_ascii_case(name))
+        || Hedge::from_name(&name.to_ascii_lowercase()).is_some()
+    {
         errors.push(Refusal::new(
             about,
             format!("{place}: the name `{name}` is an FCL keyword"),

@@ -137,13 +137,10 @@ impl Lowering {
         setting: &'static str,
         span: Span,
     ) -> bool {
-        let mut repeated = seen.contains(&key);
-        seen.insert(key);
+        let mut repeated = !seen.insert(key);
         self.first_setting(&mut repeated, setting, span)
     }
 
-    /// The index of the output a fusion statement names, or `None` after
-    /// reporting it as unknown (unless its declaration already failed).
     /// The value of `V`'s vocabulary that `name` names, or `unknown()`
     /// reported at the name: the one way a word of the language is looked up.
     fn known<V: Vocabulary>(
@@ -168,6 +165,8 @@ impl Lowering {
         found
     }
 
+    /// The index of the output a fusion statement names, or `None` after
+    /// reporting it as unknown (unless its declaration already failed).
     fn named_output(&mut self, outputs: &[Variable], output: &ast::Name) -> Option<usize> {
         let index = outputs.iter().position(|v| v.name == output.text);
         if index.is_none() && !self.is_broken("output", &output.text) {
