@@ -1,4 +1,5 @@
-//! `bbfm lint FILE... [--format text|json] [--deny warnings|CODE] [--allow CODE] [--warn CODE]`
+//! `bbfm lint FILE... [--format text|json] [--deny warnings|CODE] [--allow CODE] [--warn CODE]
+//! [--max-findings N]`
 //! and `bbfm explain CODE`.
 
 use super::files::{read_source, report};
@@ -24,6 +25,9 @@ pub struct LintArgs {
     /// Report a lint as a warning.
     #[arg(long, value_name = "CODE")]
     warn: Vec<String>,
+    /// Findings shown per lint and file; the rest are counted in one note.
+    #[arg(long, value_name = "N", default_value_t = lint::MAX_FINDINGS)]
+    max_findings: usize,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,7 +38,10 @@ enum Format {
 
 /// The options from the arguments, or a message naming the unknown lint.
 fn options(args: &LintArgs) -> Result<Options, String> {
-    let mut options = Options::default();
+    let mut options = Options {
+        max_findings: Some(args.max_findings),
+        ..Options::default()
+    };
     let mut set = |codes: &[String], level: Level| -> Result<(), String> {
         for code in codes {
             if level == Level::Deny && code == "warnings" {

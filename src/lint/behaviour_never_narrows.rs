@@ -1,6 +1,6 @@
 use super::context::num;
 use super::coverage::strongest_possible;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 use crate::ir::Fusion;
 
 pub const LINT: Lint = Lint {
@@ -17,14 +17,13 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
     // Narrowing is a lexicographic notion; a blend fusion has no tolerance.
     let tolerance = match &c.fusion {
         Fusion::Lexicographic { tolerance, .. } => Some(*tolerance),
         Fusion::Blend { .. } | Fusion::Aggregate { .. } => None,
     };
-    let mut findings = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {
         if behaviour.rules.is_empty() {
             continue;
@@ -74,5 +73,4 @@ fn check(context: &Context) -> Vec<Finding> {
             );
         }
     }
-    findings
 }

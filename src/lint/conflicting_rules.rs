@@ -1,4 +1,5 @@
-use super::{Context, Finding, Level, Lint};
+use super::context::{Conclusions, conflict};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L002",
@@ -15,40 +16,41 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
-        for pair in context.cell_pairs(b) {
-            if pair.first != pair.second {
-                continue;
+        if findings.allowed_in(b) {
+            continue;
+        }
+        let rows = context.rows(b);
+        let conclusions = Conclusions::new(context, b);
+        for later in rows.conjunctions() {
+            for &earlier in rows.same_as(later).iter().take_while(|&&e| e < later) {
+                if !conflict(conclusions.of(earlier), conclusions.of(later)) {
+                    continue;
+                }
+                let (first, second) = (&behaviour.rules[earlier], &behaviour.rules[later]);
+                findings.pair(b, later, earlier, || {
+                    let differences = context.differing_conclusions(first, second);
+                    let condition = context.describe_cells(rows.cells(later).unwrap_or_default());
+                    Finding::new(
+                        second.span,
+                        format!(
+                            "{} and rule {} have the same conditions ({}) but conclude {}",
+                            context.rule_name(b, later),
+                            first.label,
+                            if condition.is_empty() {
+                                "none".into()
+                            } else {
+                                condition
+                            },
+                            differences.join(" and ")
+                        ),
+                        "conflicting conclusions",
+                    )
+                    .note(first.span, format!("rule {}", first.label))
+                    .help("keep one of the two, or make their conditions differ")
+                });
             }
-            let (first, second) = (&behaviour.rules[pair.earlier], &behaviour.rules[pair.later]);
-            let differences = context.differing_conclusions(first, second);
-            if differences.is_empty() {
-                continue;
-            }
-            let condition = context.describe_cells(&pair.second);
-            findings.push(
-                Finding::new(
-                    second.span,
-                    format!(
-                        "{} and rule {} have the same conditions ({}) but conclude {}",
-                        context.rule_name(b, pair.later),
-                        first.label,
-                        if condition.is_empty() {
-                            "none".into()
-                        } else {
-                            condition
-                        },
-                        differences.join(" and ")
-                    ),
-                    "conflicting conclusions",
-                )
-                .note(first.span, format!("rule {}", first.label))
-                .help("keep one of the two, or make their conditions differ")
-                .about_pair(b, pair.later, pair.earlier),
-            );
         }
     }
-    findings
 }

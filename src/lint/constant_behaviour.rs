@@ -1,4 +1,4 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L014",
@@ -18,9 +18,8 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
-    let mut findings = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {
         for (o, output) in c.outputs.iter().enumerate() {
             let terms: Vec<usize> = behaviour
@@ -59,5 +58,4 @@ fn check(context: &Context) -> Vec<Finding> {
             }
         }
     }
-    findings
 }

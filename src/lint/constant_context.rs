@@ -1,5 +1,5 @@
 use super::context::num;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 use crate::ir::{Antecedent, Fusion};
 
 pub const LINT: Lint = Lint {
@@ -17,14 +17,13 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
     let fusions = std::iter::once((None, &c.fusion)).chain(
         c.alternatives
             .iter()
             .map(|a| (Some(a.name.as_str()), &a.fusion)),
     );
-    let mut findings = Vec::new();
     for (name, fusion) in fusions {
         let Fusion::Blend { contexts, .. } = fusion else {
             continue;
@@ -51,7 +50,6 @@ fn check(context: &Context) -> Vec<Finding> {
             );
         }
     }
-    findings
 }
 
 /// Whether every term the condition tests varies by at most epsilon.

@@ -193,6 +193,9 @@ pub struct Context<'a> {
     pub fine_inputs: Vec<Sampled>,
     pub fine_outputs: Vec<Sampled>,
     pub coarse_inputs: Vec<Sampled>,
+    rows: Vec<std::sync::OnceLock<Rows>>,
+    /// Per behaviour, whether it or one of its rules has an `allow` attribute.
+    has_allow: Vec<bool>,
 }
 
 impl<'a> Context<'a> {
@@ -222,6 +225,16 @@ impl<'a> Context<'a> {
                     points.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
                     Sampled::at(v, points)
                 })
+                .collect(),
+            rows: controller
+                .behaviours
+                .iter()
+                .map(|_| std::sync::OnceLock::new())
+                .collect(),
+            has_allow: controller
+                .behaviours
+                .iter()
+                .map(|b| !b.allow.is_empty() || b.rules.iter().any(|r| !r.allow.is_empty()))
                 .collect(),
         }
     }
@@ -257,26 +270,11 @@ impl<'a> Context<'a> {
         Some(cells)
     }
 
-    /// Every pair of rules of a behaviour that are both plain conjunctions,
-    /// earlier first, with their cells: what the table lints compare.
-    pub fn cell_pairs(&self, behaviour: usize) -> Vec<CellPair> {
-        let rules = &self.controller.behaviours[behaviour].rules;
-        let cells: Vec<Option<Vec<Option<usize>>>> = rules.iter().map(|r| self.cells(r)).collect();
-        let mut pairs = Vec::new();
-        for (later, second) in cells.iter().enumerate() {
-            let Some(second) = second else { continue };
-            for (earlier, first) in cells[..later].iter().enumerate() {
-                if let Some(first) = first {
-                    pairs.push(CellPair {
-                        earlier,
-                        later,
-                        first: first.clone(),
-                        second: second.clone(),
-                    });
-                }
-            }
-        }
-        pairs
+    /// A behaviour's plain conjunction rules as cells, indexed so the table
+    /// lints find the pairs they compare without visiting every pair (built
+    /// once, on first use).
+    pub fn rows(&self, behaviour: usize) -> &Rows {
+        self.rows[behaviour].get_or_init(|| Rows::new(self, behaviour))
     }
 
     /// A rule's conclusion term per output (`None` where it says nothing).
@@ -336,6 +334,9 @@ impl<'a> Context<'a> {
 
     /// Whether a lint is silenced for a behaviour (and optionally one of its rules).
     pub fn allowed(&self, lint: &super::Lint, behaviour: usize, rule: Option<usize>) -> bool {
+        if !self.has_allow[behaviour] {
+            return false;
+        }
         let b = &self.controller.behaviours[behaviour];
         let matches = |names: &[crate::ir::LintName]| {
             names
@@ -346,12 +347,236 @@ impl<'a> Context<'a> {
     }
 }
 
-/// Two conjunction rules of one behaviour and their cells (`None` = don't care).
-pub struct CellPair {
-    pub earlier: usize,
-    pub later: usize,
-    pub first: Vec<Option<usize>>,
-    pub second: Vec<Option<usize>>,
+/// A behaviour's rules as cells (`None` = don't care), for the rules that
+/// are plain conjunctions, with two indexes: the rules with the same cells
+/// (classes), and per input and cell value the set of rules having it (a
+/// bit set), so that "every earlier rule equal or don't care in each input"
+/// is a few word-wise ANDs. Memory is linear in the rules (times the terms).
+pub struct Rows {
+    width: usize,
+    /// `width` cells per rule; only meaningful where `conjunction`.
+    cells: Vec<Option<usize>>,
+    /// The same as values: 0 = don't care, `t + 1` = term `t`.
+    values: Vec<u32>,
+    conjunction: Vec<bool>,
+    /// Per rule, its class of identical cells (`usize::MAX`: not a conjunction).
+    class: Vec<usize>,
+    /// Per class, its rules in order.
+    members: Vec<Vec<usize>>,
+    by_cells: std::collections::HashMap<Vec<Option<usize>>, usize>,
+    /// `bits[input][value]`, value 0 = don't care, `t + 1` = term `t`.
+    bits: Vec<Vec<Vec<u64>>>,
+    /// The conjunction rules.
+    all: Vec<u64>,
+}
+
+impl Rows {
+    fn new(context: &Context, behaviour: usize) -> Rows {
+        let rules = &context.controller.behaviours[behaviour].rules;
+        let width = context.controller.inputs.len();
+        let words = rules.len().div_ceil(64);
+        let mut rows = Rows {
+            width,
+            cells: Vec::with_capacity(rules.len() * width),
+            values: Vec::with_capacity(rules.len() * width),
+            conjunction: Vec::with_capacity(rules.len()),
+            class: Vec::with_capacity(rules.len()),
+            members: Vec::new(),
+            by_cells: std::collections::HashMap::new(),
+            bits: context
+                .controller
+                .inputs
+                .iter()
+                .map(|v| vec![vec![0; words]; v.terms.len() + 1])
+                .collect(),
+            all: vec![0; words],
+        };
+        for (r, rule) in rules.iter().enumerate() {
+            match context.cells(rule) {
+                Some(cells) => {
+                    for (input, cell) in cells.iter().enumerate() {
+                        let value = cell.map_or(0, |t| t + 1);
+                        rows.bits[input][value][r / 64] |= 1 << (r % 64);
+                    }
+                    rows.all[r / 64] |= 1 << (r % 64);
+                    let next = rows.members.len();
+                    let class = *rows.by_cells.entry(cells.clone()).or_insert(next);
+                    if class == next {
+                        rows.members.push(Vec::new());
+                    }
+                    rows.members[class].push(r);
+                    rows.class.push(class);
+                    rows.values
+                        .extend(cells.iter().map(|c| c.map_or(0, |t| t as u32 + 1)));
+                    rows.cells.extend(cells);
+                    rows.conjunction.push(true);
+                }
+                None => {
+                    rows.cells.extend(std::iter::repeat_n(None, width));
+                    rows.values.extend(std::iter::repeat_n(0, width));
+                    rows.conjunction.push(false);
+                    rows.class.push(usize::MAX);
+                }
+            }
+        }
+        rows
+    }
+
+    /// A rule's cells, if it is a plain conjunction.
+    pub fn cells(&self, rule: usize) -> Option<&[Option<usize>]> {
+        self.conjunction[rule].then(|| &self.cells[rule * self.width..(rule + 1) * self.width])
+    }
+
+    /// A rule's cells as values: 0 = don't care, `t + 1` = term `t`.
+    pub fn values(&self, rule: usize) -> &[u32] {
+        &self.values[rule * self.width..(rule + 1) * self.width]
+    }
+
+    /// The conjunction rules, in order.
+    pub fn conjunctions(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.conjunction.len()).filter(|&r| self.conjunction[r])
+    }
+
+    /// The rules with exactly these cells, in order.
+    pub fn with_cells(&self, cells: &[Option<usize>]) -> &[usize] {
+        self.by_cells
+            .get(cells)
+            .map_or(&[], |&class| self.members[class].as_slice())
+    }
+
+    /// The rules with the same cells as `rule` (itself included), in order.
+    pub fn same_as(&self, rule: usize) -> &[usize] {
+        match self.class.get(rule) {
+            Some(&class) if class != usize::MAX => &self.members[class],
+            _ => &[],
+        }
+    }
+
+    /// The rules whose cell for `input` is `value`, as a bit set.
+    pub fn having(&self, input: usize, value: Option<usize>) -> &[u64] {
+        &self.bits[input][value.map_or(0, |t| t + 1)]
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Words of a bit set over the rules.
+    pub fn words(&self) -> usize {
+        self.all.len()
+    }
+
+    /// Leaves in `set` the conjunction rules below `below` that `mask`
+    /// keeps for every input: `mask(input, set)` ANDs `set` with a bit set
+    /// over the rules (such as [`Rows::having`]). Read it with [`ones`].
+    pub fn matching(
+        &self,
+        below: usize,
+        set: &mut Vec<u64>,
+        mut mask: impl FnMut(usize, &mut [u64]),
+    ) {
+        let words = below.div_ceil(64);
+        set.clear();
+        set.extend_from_slice(&self.all[..words]);
+        if !below.is_multiple_of(64) {
+            set[words - 1] &= (1u64 << (below % 64)) - 1;
+        }
+        for input in 0..self.width {
+            if set.iter().all(|w| *w == 0) {
+                break;
+            }
+            mask(input, &mut set[..]);
+        }
+    }
+}
+
+/// The members of a bit set, ascending.
+pub fn ones(set: &[u64]) -> impl Iterator<Item = usize> + '_ {
+    set.iter().enumerate().flat_map(|(k, &word)| {
+        let mut word = word;
+        std::iter::from_fn(move || {
+            (word != 0).then(|| {
+                let bit = word.trailing_zeros() as usize;
+                word &= word - 1;
+                k * 64 + bit
+            })
+        })
+    })
+}
+
+/// `target &= set` word by word (over `target`'s length).
+pub fn and(target: &mut [u64], set: &[u64]) {
+    for (t, s) in target.iter_mut().zip(set) {
+        *t &= *s;
+    }
+}
+
+/// `target &= a | b` word by word.
+pub fn and_either(target: &mut [u64], a: &[u64], b: &[u64]) {
+    for ((t, x), y) in target.iter_mut().zip(a).zip(b) {
+        *t &= *x | *y;
+    }
+}
+
+/// No conclusion for an output, in [`Conclusions`].
+pub const NONE: u32 = u32::MAX;
+
+/// Every rule's conclusion term per output ([`Context::conclusions`]),
+/// flat, with its weight: what the pair lints compare, in a few arrays.
+pub struct Conclusions {
+    outputs: usize,
+    terms: Vec<u32>,
+    /// Whether a rule concludes on an output more than once.
+    repeated: Vec<bool>,
+    pub weights: Vec<f64>,
+}
+
+impl Conclusions {
+    pub fn new(context: &Context, behaviour: usize) -> Conclusions {
+        let rules = &context.controller.behaviours[behaviour].rules;
+        let outputs = context.controller.outputs.len();
+        let mut terms = Vec::with_capacity(rules.len() * outputs);
+        let mut repeated = Vec::with_capacity(rules.len());
+        for rule in rules {
+            let start = terms.len();
+            terms.extend(std::iter::repeat_n(NONE, outputs));
+            let mut again = false;
+            for c in &rule.consequents {
+                again |= terms[start + c.output] != NONE;
+                terms[start + c.output] = c.term as u32;
+            }
+            repeated.push(again);
+        }
+        Conclusions {
+            outputs,
+            terms,
+            repeated,
+            weights: rules.iter().map(|r| r.weight).collect(),
+        }
+    }
+
+    /// A rule's conclusion per output (the last one where it repeats one).
+    pub fn of(&self, rule: usize) -> &[u32] {
+        &self.terms[rule * self.outputs..(rule + 1) * self.outputs]
+    }
+
+    /// Whether the rule concludes on some output more than once.
+    pub fn repeats(&self, rule: usize) -> bool {
+        self.repeated[rule]
+    }
+}
+
+/// Whether two rules' conclusions (see [`Conclusions`]) name different
+/// terms for some output both conclude on.
+pub fn conflict(a: &[u32], b: &[u32]) -> bool {
+    a.iter()
+        .zip(b)
+        .any(|(x, y)| *x != NONE && *y != NONE && x != y)
+}
+
+/// [`covers`] on cell values (0 = don't care).
+pub fn covers_values(general: &[u32], specific: &[u32]) -> bool {
+    general.iter().zip(specific).all(|(g, s)| *g == 0 || g == s)
 }
 
 /// Whether `general` covers `specific`: equal where `general` has a term.

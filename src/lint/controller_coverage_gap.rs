@@ -1,6 +1,6 @@
 use super::context::Sampled;
 use super::coverage::{Covering, Gaps, describe_grid, uncovered};
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L006",
@@ -39,10 +39,10 @@ fn landmark_samples(context: &Context) -> Vec<Sampled> {
         .collect()
 }
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let behaviours = &context.controller.behaviours;
     if behaviours.is_empty() {
-        return Vec::new();
+        return;
     }
     let mut used = vec![false; context.controller.inputs.len()];
     for b in 0..behaviours.len() {
@@ -73,7 +73,7 @@ fn check(context: &Context) -> Vec<Finding> {
     let merged = gaps.merged(context);
     let total = merged.len();
     let span = behaviours[0].span;
-    merged
+    let found = merged
         .into_iter()
         .take(MAX_REPORTED)
         .enumerate()
@@ -85,5 +85,6 @@ fn check(context: &Context) -> Vec<Finding> {
             Finding::new(span, message, format!("{} sample points, e.g. {}", count, Gaps::witness(context, &inputs, &witness)))
                 .help(format!("add rules to a behaviour that should decide here, or lower its threshold (grid: {grid})"))
         })
-        .collect()
+        .collect::<Vec<_>>();
+    found.into_iter().for_each(|f| findings.push(f));
 }

@@ -1,5 +1,5 @@
 use super::coverage::{Covering, Gaps, describe_grid, uncovered};
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L005",
@@ -21,8 +21,7 @@ Example:
 /// At most this many gaps are reported per behaviour; the last finding says how many more.
 const MAX_REPORTED: usize = 12;
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
         if behaviour.partial || behaviour.rules.is_empty() {
             continue;
@@ -73,5 +72,4 @@ fn check(context: &Context) -> Vec<Finding> {
             findings.push(finding);
         }
     }
-    findings
 }

@@ -1,6 +1,6 @@
 use super::context::num;
 use super::coverage::strongest_possible;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L007",
@@ -16,8 +16,7 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
         for (r, rule) in behaviour.rules.iter().enumerate() {
             let best = strongest_possible(context, b, r);
@@ -39,5 +38,4 @@ fn check(context: &Context) -> Vec<Finding> {
             }
         }
     }
-    findings
 }

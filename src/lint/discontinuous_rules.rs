@@ -1,4 +1,4 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L016",
@@ -15,57 +15,75 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
     let input_rank: Vec<Vec<usize>> = context.fine_inputs.iter().map(rank).collect();
+    let input_order: Vec<Vec<usize>> = context.fine_inputs.iter().map(|s| s.order()).collect();
     let output_rank: Vec<Vec<usize>> = context.fine_outputs.iter().map(rank).collect();
-    let mut findings = Vec::new();
+    let mut key = Vec::new();
+    let mut partners = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {
-        for pair in context.cell_pairs(b) {
-            let (earlier, later, c1, c2) = (pair.earlier, pair.later, &pair.first, &pair.second);
-            let differing: Vec<usize> = (0..c1.len()).filter(|&i| c1[i] != c2[i]).collect();
-            let [input] = differing[..] else { continue };
-            let (Some(t1), Some(t2)) = (c1[input], c2[input]) else {
-                continue;
-            };
-            if input_rank[input][t1].abs_diff(input_rank[input][t2]) != 1 {
-                continue;
-            }
-            let (r1, r2) = (&behaviour.rules[earlier], &behaviour.rules[later]);
-            for k1 in &r1.consequents {
-                let Some(k2) = r2.consequents.iter().find(|k| k.output == k1.output) else {
-                    continue;
-                };
-                let jump =
-                    output_rank[k1.output][k1.term].abs_diff(output_rank[k1.output][k2.term]);
-                if jump <= 1 {
-                    continue;
+        if findings.allowed_in(b) {
+            continue;
+        }
+        let rows = context.rows(b);
+        for later in rows.conjunctions() {
+            let c2 = rows.cells(later).unwrap_or_default();
+            // The earlier rules equal but in one input, with a neighbouring term there.
+            partners.clear();
+            for (input, cell) in c2.iter().enumerate() {
+                let Some(t2) = *cell else { continue };
+                let r = input_rank[input][t2];
+                let neighbours = [r.checked_sub(1), Some(r + 1)];
+                for t1 in neighbours
+                    .into_iter()
+                    .flatten()
+                    .filter_map(|n| input_order[input].get(n).copied())
+                {
+                    key.clear();
+                    key.extend_from_slice(c2);
+                    key[input] = Some(t1);
+                    let earlier = rows.with_cells(&key);
+                    let below = earlier.partition_point(|&e| e < later);
+                    partners.extend(earlier[..below].iter().map(|&e| (e, input, t1, t2)));
                 }
-                let (iv, ov) = (&c.inputs[input], &c.outputs[k1.output]);
-                findings.push(
-                    Finding::new(
-                        r2.span,
-                        format!(
-                            "{} and rule {} differ only in `{}` ({} vs {}, neighbours) but `{}` jumps from {} to {}",
-                            context.rule_name(b, later),
-                            r1.label,
-                            iv.name,
-                            iv.terms[t1].name,
-                            iv.terms[t2].name,
-                            ov.name,
-                            ov.terms[k1.term].name,
-                            ov.terms[k2.term].name
-                        ),
-                        format!("{jump} terms apart"),
-                    )
-                    .note(r1.span, format!("rule {}", r1.label))
-                    .help("if the jump is not deliberate, conclude a term in between")
-                    .about_pair(b, later, earlier),
-                );
+            }
+            partners.sort_unstable();
+            for &(earlier, input, t1, t2) in &partners {
+                let (r1, r2) = (&behaviour.rules[earlier], &behaviour.rules[later]);
+                for k1 in &r1.consequents {
+                    let Some(k2) = r2.consequents.iter().find(|k| k.output == k1.output) else {
+                        continue;
+                    };
+                    let jump =
+                        output_rank[k1.output][k1.term].abs_diff(output_rank[k1.output][k2.term]);
+                    if jump <= 1 {
+                        continue;
+                    }
+                    findings.pair(b, later, earlier, || {
+                        let (iv, ov) = (&c.inputs[input], &c.outputs[k1.output]);
+                        Finding::new(
+                            r2.span,
+                            format!(
+                                "{} and rule {} differ only in `{}` ({} vs {}, neighbours) but `{}` jumps from {} to {}",
+                                context.rule_name(b, later),
+                                r1.label,
+                                iv.name,
+                                iv.terms[t1].name,
+                                iv.terms[t2].name,
+                                ov.name,
+                                ov.terms[k1.term].name,
+                                ov.terms[k2.term].name
+                            ),
+                            format!("{jump} terms apart"),
+                        )
+                        .note(r1.span, format!("rule {}", r1.label))
+                        .help("if the jump is not deliberate, conclude a term in between")
+                    });
+                }
             }
         }
     }
-    findings
 }
 
 /// Each term's rank when the terms are ordered by position.

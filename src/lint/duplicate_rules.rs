@@ -1,4 +1,5 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
+use std::collections::HashMap;
 
 pub const LINT: Lint = Lint {
     code: "L001",
@@ -15,25 +16,30 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
-        let mut reported = Vec::new();
-        for pair in context.cell_pairs(b) {
-            let (first, second) = (&behaviour.rules[pair.earlier], &behaviour.rules[pair.later]);
-            if pair.first != pair.second
-                || reported.contains(&pair.later)
-                || context.conclusions(first) != context.conclusions(second)
-            {
+        if findings.allowed_in(b) {
+            continue;
+        }
+        let rows = context.rows(b);
+        // Per class of identical cells, the first rule of each conclusion.
+        let mut first: HashMap<(usize, Vec<Option<usize>>), usize> = HashMap::new();
+        for later in rows.conjunctions() {
+            let second = &behaviour.rules[later];
+            let class = rows.same_as(later)[0];
+            let earlier = *first
+                .entry((class, context.conclusions(second)))
+                .or_insert(later);
+            if earlier == later {
                 continue;
             }
-            reported.push(pair.later);
-            findings.push(
+            let first = &behaviour.rules[earlier];
+            findings.pair(b, later, earlier, || {
                 Finding::new(
                     second.span,
                     format!(
                         "{} duplicates rule {}",
-                        context.rule_name(b, pair.later),
+                        context.rule_name(b, later),
                         first.label
                     ),
                     "same conditions and conclusions",
@@ -43,9 +49,7 @@ fn check(context: &Context) -> Vec<Finding> {
                     "remove rule {}, or change it into the rule that was meant",
                     second.label
                 ))
-                .about_pair(b, pair.later, pair.earlier),
-            );
+            });
         }
     }
-    findings
 }

@@ -58,7 +58,9 @@ pub struct Lint {
     pub summary: &'static str,
     /// What it does / Why is this bad? / Example, for `bbfm explain`.
     pub doc: &'static str,
-    pub check: fn(&Context) -> Vec<Finding>,
+    /// Pushes what it finds into the sink, which silences allowed findings
+    /// and keeps at most [`MAX_FINDINGS`] of them.
+    pub check: fn(&Context, &mut Findings),
 }
 
 /// One thing a lint found.
@@ -116,6 +118,101 @@ impl Finding {
     }
 }
 
+/// At most this many findings of one lint are reported per file (after
+/// `allow` attributes); the rest are counted and reported as one note,
+/// "and 499,400 more L012 findings like these", placed after the last one shown.
+pub const MAX_FINDINGS: usize = 100;
+
+/// Where a lint puts its findings: silences those an `allow` attribute names,
+/// keeps the first [`Findings::limit`] in the order the lint finds them and
+/// counts the rest. Lints that can find very many check [`Findings::full`]
+/// (or use [`Findings::pair`]) so as not to build the text of findings that are
+/// only counted.
+pub struct Findings<'c, 'a> {
+    lint: &'c Lint,
+    context: &'c Context<'a>,
+    limit: usize,
+    kept: Vec<Finding>,
+    more: usize,
+}
+
+impl<'c, 'a> Findings<'c, 'a> {
+    pub fn new(lint: &'c Lint, context: &'c Context<'a>, limit: usize) -> Self {
+        Findings {
+            lint,
+            context,
+            limit,
+            kept: Vec::new(),
+            more: 0,
+        }
+    }
+
+    /// Whether an `allow` attribute silences a finding about these.
+    fn silenced(
+        &self,
+        behaviour: Option<usize>,
+        rule: Option<usize>,
+        partner: Option<usize>,
+    ) -> bool {
+        behaviour.is_some_and(|b| {
+            self.context.allowed(self.lint, b, rule)
+                || partner.is_some_and(|p| self.context.allowed(self.lint, b, Some(p)))
+        })
+    }
+
+    /// Whether the lint is allowed for the whole of a behaviour: it need not look there.
+    pub fn allowed_in(&self, behaviour: usize) -> bool {
+        self.context.allowed(self.lint, behaviour, None)
+    }
+
+    /// Whether no more findings are shown: the next ones are only counted.
+    pub fn full(&self) -> bool {
+        self.kept.len() >= self.limit
+    }
+
+    pub fn push(&mut self, finding: Finding) {
+        if self.silenced(finding.behaviour, finding.rule, finding.partner) {
+            return;
+        }
+        if self.full() {
+            self.more += 1;
+        } else {
+            self.kept.push(finding);
+        }
+    }
+
+    /// Counts a finding that is not shown (the sink is full) unless it is silenced.
+    pub fn count(&mut self, behaviour: Option<usize>, rule: Option<usize>, partner: Option<usize>) {
+        if !self.silenced(behaviour, rule, partner) {
+            self.more += 1;
+        }
+    }
+
+    /// A finding about two rules of a behaviour (see [`Finding::about_pair`]),
+    /// built only if it is shown.
+    pub fn pair(
+        &mut self,
+        behaviour: usize,
+        rule: usize,
+        partner: usize,
+        make: impl FnOnce() -> Finding,
+    ) {
+        if self.silenced(Some(behaviour), Some(rule), Some(partner)) {
+            return;
+        }
+        if self.full() {
+            self.more += 1;
+        } else {
+            self.kept.push(make().about_pair(behaviour, rule, partner));
+        }
+    }
+
+    /// The findings shown and how many more there were.
+    pub fn finish(self) -> (Vec<Finding>, usize) {
+        (self.kept, self.more)
+    }
+}
+
 /// Every lint, in code order.
 pub const LINTS: &[Lint] = &[
     duplicate_rules::LINT,
@@ -164,6 +261,8 @@ pub struct Options {
     /// `--deny warnings`: warnings become errors.
     pub deny_warnings: bool,
     pub settings: Settings,
+    /// Findings shown per lint and file; `None` is [`MAX_FINDINGS`].
+    pub max_findings: Option<usize>,
 }
 
 impl Options {
@@ -183,29 +282,74 @@ impl Options {
     }
 }
 
-/// Runs every lint that is not allowed and returns its findings as diagnostics.
+/// The lints that run under these options, in code order (then L000): an
+/// allowed lint does not run at all.
+pub fn enabled(options: &Options) -> impl Iterator<Item = (&'static Lint, Level)> + '_ {
+    LINTS
+        .iter()
+        .chain(std::iter::once(&UNKNOWN_LINT))
+        .map(|lint| (lint, options.level(lint)))
+        .filter(|(_, level)| *level != Level::Allow)
+}
+
+/// Runs every lint that is not allowed and returns its findings as
+/// diagnostics: at most [`Options::max_findings`] per lint, then one note
+/// counting the rest.
 pub fn lint(controller: &Controller, tables: &Tables, options: &Options) -> Vec<Diagnostic> {
     let context = Context::new(controller, tables, options.settings);
+    let limit = options.max_findings.unwrap_or(MAX_FINDINGS);
     let mut diagnostics = Vec::new();
-    for lint in LINTS.iter().chain(std::iter::once(&UNKNOWN_LINT)) {
-        let level = options.level(lint);
-        if level == Level::Allow {
-            continue;
-        }
-        for finding in (lint.check)(&context) {
-            if let Some(b) = finding.behaviour
-                && (context.allowed(lint, b, finding.rule)
-                    || finding
-                        .partner
-                        .is_some_and(|p| context.allowed(lint, b, Some(p))))
-            {
-                continue;
-            }
-            diagnostics.push(to_diagnostic(lint, level, finding));
+    for (lint, level) in enabled(options) {
+        let mut findings = Findings::new(lint, &context, limit);
+        (lint.check)(&context, &mut findings);
+        let (kept, more) = findings.finish();
+        let last = kept.iter().map(|f| f.span).max_by_key(|s| (s.start, s.end));
+        diagnostics.extend(kept.into_iter().map(|f| to_diagnostic(lint, level, f)));
+        if more > 0 {
+            diagnostics.push(omitted(lint, limit, more, last.unwrap_or_default()));
         }
     }
     crate::diagnostic::sort(&mut diagnostics);
     diagnostics
+}
+
+/// The note saying how many findings of a lint were left out, at the last one shown.
+fn omitted(lint: &Lint, shown: usize, more: usize, span: Span) -> Diagnostic {
+    Diagnostic {
+        severity: Severity::Note,
+        code: lint.code,
+        name: lint.name,
+        message: format!(
+            "and {} more {} findings like these",
+            thousands(more),
+            lint.code
+        ),
+        span,
+        label: format!(
+            "{} {} findings are shown, the last here; {} more are not",
+            thousands(shown),
+            lint.code,
+            thousands(more)
+        ),
+        notes: Vec::new(),
+        help: Some(format!(
+            "fix the ones shown and lint again, or silence the lint with `--allow {}`",
+            lint.code
+        )),
+    }
+}
+
+/// `499,400`.
+pub fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (k, c) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
 }
 
 fn to_diagnostic(lint: &Lint, level: Level, finding: Finding) -> Diagnostic {
@@ -225,8 +369,7 @@ fn to_diagnostic(lint: &Lint, level: Level, finding: Finding) -> Diagnostic {
     }
 }
 
-fn unknown_lints(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn unknown_lints(context: &Context, findings: &mut Findings) {
     let known = || LINTS.iter().map(|l| l.name);
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
         let names = behaviour
@@ -251,7 +394,6 @@ fn unknown_lints(context: &Context) -> Vec<Finding> {
             }
         }
     }
-    findings
 }
 
 #[cfg(test)]

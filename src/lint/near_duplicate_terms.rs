@@ -1,5 +1,5 @@
 use super::context::num;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L012",
@@ -16,17 +16,25 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
+    let near = context.settings.near_identical;
     for (variable, samples) in context.sampled_variables() {
         for b in 0..variable.terms.len() {
             for a in 0..b {
-                let difference = samples.memberships[a]
+                let (ma, mb) = (&samples.memberships[a], &samples.memberships[b]);
+                if findings.full() {
+                    // Only counted: stop at the first sample that tells them apart.
+                    if !ma.iter().zip(mb).any(|(x, y)| (x - y).abs() > near) {
+                        findings.count(None, None, None);
+                    }
+                    continue;
+                }
+                let difference = ma
                     .iter()
-                    .zip(&samples.memberships[b])
+                    .zip(mb)
                     .map(|(x, y)| (x - y).abs())
                     .fold(0.0, f64::max);
-                if difference <= context.settings.near_identical {
+                if difference <= near {
                     let (ta, tb) = (&variable.terms[a], &variable.terms[b]);
                     findings.push(
                         Finding::new(
@@ -47,5 +55,4 @@ fn check(context: &Context) -> Vec<Finding> {
             }
         }
     }
-    findings
 }

@@ -1,5 +1,5 @@
-use super::context::{covers, num};
-use super::{Context, Finding, Level, Lint};
+use super::context::{Conclusions, NONE, and, covers_values, num, ones};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L003",
@@ -16,73 +16,219 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let settings = context.settings;
-    let mut findings = Vec::new();
-    for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
-        for pair in context.cell_pairs(b) {
-            let (earlier, later, c1, c2) = (pair.earlier, pair.later, &pair.first, &pair.second);
-            if covers(c1, c2) || covers(c2, c1) {
-                continue; // identical or shadowed: the other lints say it
-            }
-            let (r1, r2) = (&behaviour.rules[earlier], &behaviour.rules[later]);
-            let mut together = 1.0f64;
-            let mut witness = Vec::new();
-            for (input, (t1, t2)) in c1.iter().zip(c2).enumerate() {
-                let samples = &context.fine_inputs[input];
-                let (height, at) = match (t1, t2) {
-                    (None, None) => continue,
-                    (Some(t), None) | (None, Some(t)) => samples.peak(*t),
-                    (Some(a), Some(b)) => samples.overlap(*a, *b),
-                };
-                together = together.min(height);
-                witness.push(format!(
-                    "{} = {}",
-                    context.controller.inputs[input].name,
-                    num(at)
-                ));
-            }
-            // Each rule's strength is its weight times its condition.
-            together *= r1.weight.min(r2.weight);
-            if together <= settings.overlap {
-                continue;
-            }
-            for c in &r1.consequents {
-                let Some(other) = r2.consequents.iter().find(|o| o.output == c.output) else {
-                    continue;
-                };
-                if other.term == c.term {
+    let c = context.controller;
+    // The consequents' overlap per output and pair of terms, as needed.
+    let mut apart_memo: Vec<Vec<Option<(f64, f64)>>> = vec![Vec::new(); c.outputs.len()];
+    let apart = |memo: &mut Vec<Vec<Option<(f64, f64)>>>, output: usize, a: usize, b: usize| {
+        let terms = c.outputs[output].terms.len();
+        let memo = &mut memo[output];
+        if memo.is_empty() {
+            memo.resize(terms * terms, None);
+        }
+        *memo[a * terms + b].get_or_insert_with(|| context.fine_outputs[output].overlap(a, b))
+    };
+    let mut candidates = Vec::new();
+    for (b, behaviour) in c.behaviours.iter().enumerate() {
+        if findings.allowed_in(b) {
+            continue;
+        }
+        let rows = context.rows(b);
+        let heights = Heights::new(context, rows);
+        let conclusions = Conclusions::new(context, b);
+        // Together is the min over inputs of the heights, times the lighter
+        // weight: a pair can only pass where every input's height exceeds the
+        // threshold divided by the heaviest weight. The bit sets of the cell
+        // values that can pass with each value keep only those candidates.
+        let heaviest = rows
+            .conjunctions()
+            .map(|r| behaviour.rules[r].weight)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let threshold = settings.overlap / heaviest;
+        let prune = heaviest > 0.0 && threshold.is_finite() && threshold > 0.0;
+        let passing = |h: f64| !prune || h > threshold * (1.0 - 1e-9);
+        let compatible = heights.compatible(rows, passing);
+        for later in rows.conjunctions() {
+            let v2 = rows.values(later);
+            rows.matching(later, &mut candidates, |input, set| {
+                and(set, &compatible[input][v2[input] as usize])
+            });
+            for earlier in ones(&candidates) {
+                let (v1, v2) = (rows.values(earlier), rows.values(later));
+                if covers_values(v1, v2) || covers_values(v2, v1) {
+                    continue; // identical or shadowed: the other lints say it
+                }
+                let mut together = 1.0f64;
+                for (input, (t1, t2)) in v1.iter().zip(v2).enumerate() {
+                    if *t1 != 0 || *t2 != 0 {
+                        together = together.min(heights.height(input, *t1, *t2));
+                    }
+                }
+                // Each rule's strength is its weight times its condition.
+                together *= conclusions.weights[earlier].min(conclusions.weights[later]);
+                if together <= settings.overlap {
                     continue;
                 }
-                let (apart, at) = context.fine_outputs[c.output].overlap(c.term, other.term);
-                if apart > settings.consequent_overlap {
+                if findings.full() && !conclusions.repeats(earlier) && !conclusions.repeats(later) {
+                    // Only counted: one finding per output where they part.
+                    let (k1, k2) = (conclusions.of(earlier), conclusions.of(later));
+                    for (output, (a, b2)) in k1.iter().zip(k2).enumerate() {
+                        if *a == NONE || *b2 == NONE || a == b2 {
+                            continue;
+                        }
+                        let (apart, _) = apart(&mut apart_memo, output, *a as usize, *b2 as usize);
+                        if apart <= settings.consequent_overlap {
+                            findings.count(Some(b), Some(later), Some(earlier));
+                        }
+                    }
                     continue;
                 }
-                let output = &context.controller.outputs[c.output];
-                findings.push(
-                    Finding::new(
-                        r2.span,
-                        format!(
-                            "{} and rule {} both fire at {} (at {}) but ask for `{}` {} and {}, which overlap only {} (at {} = {})",
-                            context.rule_name(b, later),
-                            r1.label,
-                            num(together),
-                            witness.join(", "),
-                            output.name,
-                            output.terms[c.term].name,
-                            output.terms[other.term].name,
-                            num(apart),
-                            output.name,
-                            num(at)
-                        ),
-                        "conflicts with an overlapping rule",
-                    )
-                    .note(r1.span, format!("rule {}", r1.label))
-                    .help("make the conditions overlap less (narrower terms), or the conclusions agree more")
-                    .about_pair(b, later, earlier),
+                let (c1, c2) = (
+                    rows.cells(earlier).unwrap_or_default(),
+                    rows.cells(later).unwrap_or_default(),
                 );
+                let (r1, r2) = (&behaviour.rules[earlier], &behaviour.rules[later]);
+                for k in &r1.consequents {
+                    let Some(other) = r2.consequents.iter().find(|o| o.output == k.output) else {
+                        continue;
+                    };
+                    if other.term == k.term {
+                        continue;
+                    }
+                    let (apart, at) = apart(&mut apart_memo, k.output, k.term, other.term);
+                    if apart > settings.consequent_overlap {
+                        continue;
+                    }
+                    findings.pair(b, later, earlier, || {
+                        let witness: Vec<String> = c1
+                            .iter()
+                            .zip(c2)
+                            .enumerate()
+                            .filter_map(|(input, (t1, t2))| {
+                                let (_, at) = heights.get(input, *t1, *t2)?;
+                                Some(format!("{} = {}", c.inputs[input].name, num(at)))
+                            })
+                            .collect();
+                        let output = &c.outputs[k.output];
+                        Finding::new(
+                            r2.span,
+                            format!(
+                                "{} and rule {} both fire at {} (at {}) but ask for `{}` {} and {}, which overlap only {} (at {} = {})",
+                                context.rule_name(b, later),
+                                r1.label,
+                                num(together),
+                                witness.join(", "),
+                                output.name,
+                                output.terms[k.term].name,
+                                output.terms[other.term].name,
+                                num(apart),
+                                output.name,
+                                num(at)
+                            ),
+                            "conflicts with an overlapping rule",
+                        )
+                        .note(r1.span, format!("rule {}", r1.label))
+                        .help("make the conditions overlap less (narrower terms), or the conclusions agree more")
+                    });
+                }
             }
         }
     }
-    findings
+}
+
+/// A cell value as an index: 0 = don't care, `t + 1` = term `t`.
+fn value(cell: Option<usize>) -> usize {
+    cell.map_or(0, |t| t + 1)
+}
+
+/// Per input, how strongly two cells can hold together, and where: a term
+/// against a don't care is the term's peak, two terms their overlap;
+/// computed once for the values the rules use.
+struct Heights {
+    /// `table[input][v1 * values[input] + v2]`; NaN where not computed.
+    table: Vec<Vec<(f64, f64)>>,
+    values: Vec<usize>,
+    used: Vec<Vec<usize>>,
+}
+
+impl Heights {
+    fn new(context: &Context, rows: &super::context::Rows) -> Heights {
+        let mut table = Vec::new();
+        let mut used = Vec::new();
+        let mut sizes = Vec::new();
+        for (input, samples) in context.fine_inputs.iter().enumerate().take(rows.width()) {
+            let values = samples.memberships.len() + 1;
+            let present: Vec<usize> = (0..values)
+                .filter(|&v| {
+                    let cell = v.checked_sub(1);
+                    rows.having(input, cell).iter().any(|w| *w != 0)
+                })
+                .collect();
+            let mut t = vec![(f64::NAN, 0.0); values * values];
+            for &v1 in &present {
+                for &v2 in &present {
+                    t[v1 * values + v2] = match (v1.checked_sub(1), v2.checked_sub(1)) {
+                        (None, None) => (f64::NAN, 0.0),
+                        (Some(t), None) | (None, Some(t)) => samples.peak(t),
+                        (Some(a), Some(b)) => samples.overlap(a, b),
+                    };
+                }
+            }
+            table.push(t);
+            used.push(present);
+            sizes.push(values);
+        }
+        Heights {
+            table,
+            values: sizes,
+            used,
+        }
+    }
+
+    /// The height for two cell values (0 = don't care), not both don't cares.
+    fn height(&self, input: usize, v1: u32, v2: u32) -> f64 {
+        self.table[input][v1 as usize * self.values[input] + v2 as usize].0
+    }
+
+    /// The height and where it is reached; `None` for two don't cares.
+    fn get(&self, input: usize, t1: Option<usize>, t2: Option<usize>) -> Option<(f64, f64)> {
+        if t1.is_none() && t2.is_none() {
+            return None;
+        }
+        Some(self.table[input][value(t1) * self.values[input] + value(t2)])
+    }
+
+    /// `compatible[input][v2]`: the rules whose cell for `input` can pass
+    /// against `v2`, as a bit set.
+    fn compatible(
+        &self,
+        rows: &super::context::Rows,
+        passing: impl Fn(f64) -> bool,
+    ) -> Vec<Vec<Vec<u64>>> {
+        let words = rows.words();
+        (0..self.table.len())
+            .map(|input| {
+                (0..self.values[input])
+                    .map(|v2| {
+                        let mut set = vec![0u64; words];
+                        for &v1 in &self.used[input] {
+                            let pass = match self.get(input, v1.checked_sub(1), v2.checked_sub(1)) {
+                                None => true,
+                                Some((h, _)) => h.is_nan() || passing(h),
+                            };
+                            if pass {
+                                for (s, w) in
+                                    set.iter_mut().zip(rows.having(input, v1.checked_sub(1)))
+                                {
+                                    *s |= *w;
+                                }
+                            }
+                        }
+                        set
+                    })
+                    .collect()
+            })
+            .collect()
+    }
 }

@@ -1,5 +1,5 @@
-use super::context::covers;
-use super::{Context, Finding, Level, Lint};
+use super::context::{Conclusions, and, and_either, conflict, ones};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L004",
@@ -16,55 +16,65 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
-        for pair in context.cell_pairs(b) {
-            if pair.first == pair.second {
-                continue;
-            }
-            // Either rule may be the general one.
-            let (general, specific) = if covers(&pair.first, &pair.second) {
-                (pair.earlier, pair.later)
-            } else if covers(&pair.second, &pair.first) {
-                (pair.later, pair.earlier)
-            } else {
-                continue;
-            };
-            let (g, s) = (&behaviour.rules[general], &behaviour.rules[specific]);
-            // A lighter general rule does not fire at least as strongly.
-            if g.weight < s.weight {
-                continue;
-            }
-            let differences = context.differing_conclusions(g, s);
-            if differences.is_empty() {
-                continue;
-            }
-            findings.push(
-                Finding::new(
-                    s.span,
-                    format!(
-                        "{} is shadowed by the more general rule {}, which concludes {}",
-                        context.rule_name(b, specific),
-                        g.label,
-                        differences.join(" and ")
-                    ),
-                    "wherever this rule fires, the general one fires at least as strongly",
-                )
-                .note(
-                    g.span,
-                    format!(
-                        "rule {} has don't cares where rule {} has terms",
-                        g.label, s.label
-                    ),
-                )
-                .help(format!(
-                    "give rule {} a term where rule {} is specific, or drop one of them",
-                    g.label, s.label
-                ))
-                .about_pair(b, specific, general),
+        if findings.allowed_in(b) {
+            continue;
+        }
+        let rows = context.rows(b);
+        let conclusions = Conclusions::new(context, b);
+        let mut general_rules = Vec::new();
+        for specific in rows.conjunctions() {
+            let cells = rows.cells(specific).unwrap_or_default();
+            // The rules equal to this one or don't care in every input.
+            rows.matching(
+                behaviour.rules.len(),
+                &mut general_rules,
+                |input, set| match cells[input] {
+                    None => and(set, rows.having(input, None)),
+                    Some(t) => {
+                        and_either(set, rows.having(input, None), rows.having(input, Some(t)))
+                    }
+                },
             );
+            let same = rows.same_as(specific);
+            for general in ones(&general_rules) {
+                // Identical cells are the other lints' business.
+                if same.binary_search(&general).is_ok() {
+                    continue;
+                }
+                let (g, s) = (&behaviour.rules[general], &behaviour.rules[specific]);
+                // A lighter general rule does not fire at least as strongly.
+                if conclusions.weights[general] < conclusions.weights[specific]
+                    || !conflict(conclusions.of(general), conclusions.of(specific))
+                {
+                    continue;
+                }
+                findings.pair(b, specific, general, || {
+                    let differences = context.differing_conclusions(g, s);
+                    Finding::new(
+                        s.span,
+                        format!(
+                            "{} is shadowed by the more general rule {}, which concludes {}",
+                            context.rule_name(b, specific),
+                            g.label,
+                            differences.join(" and ")
+                        ),
+                        "wherever this rule fires, the general one fires at least as strongly",
+                    )
+                    .note(
+                        g.span,
+                        format!(
+                            "rule {} has don't cares where rule {} has terms",
+                            g.label, s.label
+                        ),
+                    )
+                    .help(format!(
+                        "give rule {} a term where rule {} is specific, or drop one of them",
+                        g.label, s.label
+                    ))
+                });
+            }
         }
     }
-    findings
 }

@@ -1,5 +1,5 @@
 use super::context::num;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 use crate::membership::Shape;
 
 pub const LINT: Lint = Lint {
@@ -35,8 +35,7 @@ fn peak(shape: &Shape) -> Option<(f64, f64)> {
     }
 }
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (variable, samples) in context.sampled_variables() {
         for (t, term) in variable.terms.iter().enumerate() {
             let outside = peak(&term.shape).filter(|(a, b)| *b < variable.min || *a > variable.max);
@@ -73,5 +72,4 @@ fn check(context: &Context) -> Vec<Finding> {
             );
         }
     }
-    findings
 }

@@ -1,5 +1,5 @@
 use super::context::num;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L010",
@@ -15,8 +15,7 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (variable, samples) in context.sampled_variables() {
         if variable.terms.is_empty() {
             continue;
@@ -66,5 +65,4 @@ fn check(context: &Context) -> Vec<Finding> {
             .help("widen the neighbouring terms or add a term there"),
         );
     }
-    findings
 }

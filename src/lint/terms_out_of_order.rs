@@ -1,5 +1,5 @@
 use super::context::num;
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L013",
@@ -15,8 +15,7 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    let mut findings = Vec::new();
+fn check(context: &Context, findings: &mut Findings) {
     for (variable, samples) in context.sampled_variables() {
         let positions: Vec<f64> = (0..variable.terms.len())
             .map(|t| samples.position(t))
@@ -41,5 +40,4 @@ fn check(context: &Context) -> Vec<Finding> {
             );
         }
     }
-    findings
 }

@@ -1,4 +1,4 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L018",
@@ -15,8 +15,8 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
-    context
+fn check(context: &Context, findings: &mut Findings) {
+    let found = context
         .controller
         .tuning
         .parameters
@@ -33,5 +33,6 @@ fn check(context: &Context) -> Vec<Finding> {
                 p.name
             ))
         })
-        .collect()
+        .collect::<Vec<_>>();
+    found.into_iter().for_each(|f| findings.push(f));
 }

@@ -1,4 +1,4 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 use crate::ir::Antecedent;
 
 pub const LINT: Lint = Lint {
@@ -24,7 +24,7 @@ fn mark(antecedent: &Antecedent, used: &mut [Vec<bool>]) {
     }
 }
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
     let mut inputs: Vec<Vec<bool>> = c
         .inputs
@@ -49,7 +49,6 @@ fn check(context: &Context) -> Vec<Finding> {
         super::context::mark_inputs(condition, &mut input_read);
     }
     let output_set: Vec<bool> = outputs.iter().map(|o| o.iter().any(|u| *u)).collect();
-    let mut findings = Vec::new();
     // A variable no rule reads at all is reported once, by `unused-variable`.
     for (variables, used, any) in [
         (&c.inputs, &inputs, &input_read),
@@ -76,5 +75,4 @@ fn check(context: &Context) -> Vec<Finding> {
             }
         }
     }
-    findings
 }

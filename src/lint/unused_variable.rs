@@ -1,4 +1,4 @@
-use super::{Context, Finding, Level, Lint};
+use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
     code: "L009",
@@ -14,7 +14,7 @@ Example:
     check,
 };
 
-fn check(context: &Context) -> Vec<Finding> {
+fn check(context: &Context, findings: &mut Findings) {
     let c = context.controller;
     let mut read = vec![false; c.inputs.len()];
     let mut set = vec![false; c.outputs.len()];
@@ -27,7 +27,6 @@ fn check(context: &Context) -> Vec<Finding> {
     for condition in super::context::context_conditions(c) {
         super::context::mark_inputs(condition, &mut read);
     }
-    let mut findings = Vec::new();
     for (v, r) in c.inputs.iter().zip(read) {
         if !r {
             findings.push(
@@ -52,5 +51,4 @@ fn check(context: &Context) -> Vec<Finding> {
             );
         }
     }
-    findings
 }

@@ -342,3 +342,205 @@ fusion lexicographic { priority b  tiebreak u largest }
         found[0].label
     );
 }
+
+/// Lints a generated file's text (which must be free of front-end errors).
+fn lint_text(text: &str, options: &Options) -> Vec<Diagnostic> {
+    let file = bbfm::source::SourceFile::new("generated.bbfm", text);
+    let analysis = bbfm::frontend::analyse(&file);
+    assert!(
+        analysis.diagnostics.is_empty(),
+        "{:?}",
+        analysis.diagnostics
+    );
+    let tables = bbfm::frontend::compile_for_lint(&analysis).expect("compiles");
+    bbfm::lint::lint(&analysis.controller, &tables, options)
+}
+
+/// `n` identical triangles of one input, one rule using the first.
+fn identical_terms(n: usize) -> String {
+    let terms: String = (0..n)
+        .map(|k| format!("  t{k} = triangle(0, 0.5, 1)\n"))
+        .collect();
+    format!(
+        "input x in [0, 1] {{\n{terms}}}\noutput u in [0, 1] step 0.1 {{ L = triangle(0, 0, 1) }}\n\
+         behaviour b {{\n  rule if x is t0 then u is L\n}}\n\
+         fusion lexicographic {{\n  priority b\n  tiebreak u smallest\n}}\n"
+    )
+}
+
+/// `n` table rows with the same condition, alternating between two conclusions
+/// (or always the same one).
+fn same_condition_rows(n: usize, alternate: bool) -> String {
+    let rows: String = (0..n)
+        .map(|k| {
+            let to = if alternate && k % 2 == 0 { "H" } else { "L" };
+            format!("    r{k}: A => {to}\n")
+        })
+        .collect();
+    format!(
+        "input x in [0, 1] {{ A = triangle(0, 0, 1)  B = triangle(0, 1, 1) }}\n\
+         output u in [0, 1] step 0.1 {{ L = triangle(0, 0, 1)  H = triangle(0, 1, 1) }}\n\
+         behaviour b {{\n  table (x) => (u) {{\n{rows}  }}\n}}\n\
+         fusion lexicographic {{\n  priority b\n  tiebreak u smallest\n}}\n"
+    )
+}
+
+/// The findings of one code, and the "and N more" note if there is one.
+fn shown_and_note<'d>(diagnostics: &'d [Diagnostic], code: &str) -> (usize, Vec<&'d str>) {
+    let of_code = || diagnostics.iter().filter(|d| d.code == code);
+    let notes: Vec<&str> = of_code()
+        .filter(|d| d.message.starts_with("and "))
+        .map(|d| d.message.as_str())
+        .collect();
+    (of_code().count() - notes.len(), notes)
+}
+
+#[test]
+fn a_thousand_identical_terms_give_capped_findings_and_the_count_of_the_rest() {
+    let diagnostics = lint_text(&identical_terms(1000), &only("L012"));
+    let (shown, notes) = shown_and_note(&diagnostics, "L012");
+    assert_eq!(shown, bbfm::lint::MAX_FINDINGS);
+    assert_eq!(bbfm::lint::MAX_FINDINGS, 100);
+    // 1000 * 999 / 2 = 499,500 pairs.
+    assert_eq!(notes, ["and 499,400 more L012 findings like these"]);
+    // The note comes after the findings it follows (they are sorted by place).
+    let last = diagnostics.last().expect("findings");
+    assert_eq!(last.code, "L012");
+    assert!(
+        last.message.starts_with("and 499,400 more"),
+        "{}",
+        last.message
+    );
+    assert_eq!(last.severity, bbfm::diagnostic::Severity::Note);
+    // The cap is an option; below it nothing is summarised.
+    let options = Options {
+        max_findings: Some(1_000_000),
+        ..only("L012")
+    };
+    let all = lint_text(&identical_terms(60), &options);
+    assert_eq!(shown_and_note(&all, "L012"), (60 * 59 / 2, vec![]));
+    let options = Options {
+        max_findings: Some(10),
+        ..only("L012")
+    };
+    let few = lint_text(&identical_terms(60), &options);
+    assert_eq!(
+        shown_and_note(&few, "L012"),
+        (10, vec!["and 1,760 more L012 findings like these"])
+    );
+}
+
+#[test]
+fn the_cap_of_the_pair_lints_counts_every_pair_and_is_the_same_each_run() {
+    let text = same_condition_rows(1000, true);
+    let mut options = only("L002");
+    options.overrides.push(("L001", Level::Warn));
+    let diagnostics = lint_text(&text, &options);
+    // 500 rows say H and 500 say L: 500 * 500 conflicting pairs.
+    assert_eq!(
+        shown_and_note(&diagnostics, "L002"),
+        (100, vec!["and 249,900 more L002 findings like these"])
+    );
+    // Each row after the first of its conclusion duplicates that first one: 998.
+    assert_eq!(
+        shown_and_note(&diagnostics, "L001"),
+        (100, vec!["and 898 more L001 findings like these"])
+    );
+    // The first ones found are shown: rows 1 ... 14 against the rows before them.
+    let first = diagnostics
+        .iter()
+        .find(|d| d.code == "L002")
+        .expect("a conflict");
+    assert!(
+        first.message.starts_with("rule r1 of `b` and rule r0"),
+        "{}",
+        first.message
+    );
+    let again = lint_text(&text, &options);
+    let messages = |d: &[Diagnostic]| d.iter().map(|d| d.message.clone()).collect::<Vec<_>>();
+    assert_eq!(messages(&diagnostics), messages(&again));
+}
+
+#[test]
+fn allowed_findings_are_neither_shown_nor_counted() {
+    // Allowing the lint on a rule silences its pairs before the cap: the
+    // 20 pairs of r0 go, and are not counted among the rest.
+    let text = same_condition_rows(40, true).replace(
+        "    r0: A => H",
+        "    @allow(conflicting-rules)\n    r0: A => H",
+    );
+    let options = Options {
+        max_findings: Some(50),
+        ..only("L002")
+    };
+    let diagnostics = lint_text(&text, &options);
+    // 20 H rows x 20 L rows = 400 pairs, 20 of them with r0.
+    assert_eq!(
+        shown_and_note(&diagnostics, "L002"),
+        (50, vec!["and 330 more L002 findings like these"])
+    );
+}
+
+#[test]
+fn an_allowed_lint_does_not_run() {
+    let mut options = Options::default();
+    options.overrides.push(("L003", Level::Allow));
+    let running: Vec<&str> = bbfm::lint::enabled(&options)
+        .map(|(lint, _)| lint.code)
+        .collect();
+    assert!(!running.contains(&"L003"), "{running:?}");
+    assert!(running.contains(&"L002"), "{running:?}");
+    assert_eq!(running.len(), LINTS.len());
+    assert_eq!(bbfm::lint::enabled(&only("L012")).count(), 1);
+}
+
+#[test]
+fn identical_rows_are_indexed_once_not_paired() {
+    // 4,000 identical rows: one class of identical cells, and one bit per
+    // row and cell value; no pair of rows is built.
+    let text = same_condition_rows(4000, false);
+    let file = bbfm::source::SourceFile::new("generated.bbfm", text.as_str());
+    let analysis = bbfm::frontend::analyse(&file);
+    let tables = bbfm::frontend::compile_for_lint(&analysis).expect("compiles");
+    let context = bbfm::lint::Context::new(&analysis.controller, &tables, Default::default());
+    let rows = context.rows(0);
+    assert_eq!(rows.same_as(0).len(), 4000);
+    assert_eq!(rows.same_as(3999).len(), 4000);
+    assert_eq!(rows.words(), 4000usize.div_ceil(64));
+    assert_eq!(rows.conjunctions().count(), 4000);
+    // All 3,999 later rows duplicate row 0, counted exactly under the cap.
+    let diagnostics = bbfm::lint::lint(&analysis.controller, &tables, &only("L001"));
+    assert_eq!(
+        shown_and_note(&diagnostics, "L001"),
+        (100, vec!["and 3,899 more L001 findings like these"])
+    );
+}
+
+#[test]
+fn lint_caps_findings_in_text_and_json() {
+    let dir = std::env::temp_dir().join(format!("bbfm-lint-cap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let path = dir.join("identical-terms.bbfm");
+    std::fs::write(&path, identical_terms(1000)).expect("written");
+    let path = path.to_str().expect("a UTF-8 path");
+    let out = bbfm(&["lint", path, "--format", "json"]);
+    let value: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let diagnostics = value[0]["diagnostics"].as_array().expect("an array");
+    let l012: Vec<&serde_json::Value> =
+        diagnostics.iter().filter(|d| d["code"] == "L012").collect();
+    assert_eq!(l012.len(), 101);
+    assert_eq!(l012[100]["severity"], "note");
+    assert_eq!(
+        l012[100]["message"],
+        "and 499,400 more L012 findings like these"
+    );
+    let out = bbfm(&["lint", path, "--max-findings", "5"]);
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    assert!(
+        text.contains("and 499,495 more L012 findings like these"),
+        "{text}"
+    );
+    assert_eq!(text.matches("warning[L012]").count(), 5, "{text}");
+    std::fs::remove_dir_all(&dir).ok();
+}
