@@ -833,11 +833,12 @@ fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
     if x < first_x {
         return first_y;
     }
-    if x >= last_x {
+    if x >= last_x || points.len() < 2 {
         return last_y;
     }
-    // The last point at or left of x; x < last_x, so one follows it.
-    let j = points.partition_point(|&(px, _)| px <= x) - 1;
+    // The last point at or left of x; x < last_x, so one follows it (a NaN
+    // point, which `check` reports, leaves no such point: take the first).
+    let j = (points.partition_point(|&(px, _)| px <= x).max(1) - 1).min(points.len() - 2);
     let ((x0, y0), (x1, y1)) = (points[j], points[j + 1]);
     if x == x0 {
         return y0;
@@ -889,6 +890,20 @@ mod tests {
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12
+    }
+
+    #[test]
+    fn a_nan_discrete_point_gives_no_panic() {
+        for points in [
+            vec![(f64::NAN, 0.0), (1.0, 1.0)],
+            vec![(f64::NAN, 0.5)],
+            vec![(0.0, 0.0), (f64::NAN, 1.0), (1.0, 1.0)],
+        ] {
+            let shape = Shape::Discrete { points };
+            for x in [-1.0, 0.0, 0.5, 1.0, 2.0] {
+                let _ = shape.membership(x);
+            }
+        }
     }
 
     #[test]

@@ -20,7 +20,7 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
         if value.is_nan() {
             return Err(variable.name.clone());
         }
-        x.push(value.clamp(variable.min, variable.max));
+        x.push(clamp(value, variable.min, variable.max));
     }
     // Eq. (9): H for every rule of every behaviour.
     let strengths: Vec<Vec<f64>> = controller
@@ -363,7 +363,7 @@ fn aggregate(
                 value = settings.default.unwrap_or(f64::NAN);
             }
             if settings.lock_range {
-                value = value.clamp(output.min, output.max);
+                value = clamp(value, output.min, output.max);
             }
             value
         })
@@ -395,5 +395,15 @@ fn pick(output: &Variable, tiebreak: TieBreak, remaining: &[usize]) -> usize {
                 .min_by(|a, b| value(**a).total_cmp(&value(**b)))
                 .expect("non-empty")
         }
+    }
+}
+
+/// `value.clamp(min, max)`, or `value` for a NaN or empty universe (which
+/// `check` reports), where `clamp` panics.
+fn clamp(value: f64, min: f64, max: f64) -> f64 {
+    if min <= max {
+        value.clamp(min, max)
+    } else {
+        value
     }
 }

@@ -95,11 +95,13 @@ pub fn run(args: &ImportArgs) -> u8 {
 }
 
 /// After a profile, an output's sampling is settled: it is the file's
-/// resolution, which the rule file then writes as `midpoints N`.
+/// resolution, which the rule file then writes as `midpoints N`; on
+/// MATLAB's grid of steps (no midpoints) the file's resolution means
+/// nothing, and the rule file has no way to say it.
 fn fix_resolutions(controller: &mut Controller) {
     if let crate::ir::Fusion::Aggregate { outputs, .. } = &mut controller.fusion {
         for (setting, output) in outputs.iter_mut().zip(&controller.outputs) {
-            if output.midpoints.is_some() {
+            if output.midpoints.is_some() || output.step.is_some() {
                 setting.resolution = output.midpoints;
             }
         }

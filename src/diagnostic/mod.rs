@@ -61,6 +61,10 @@ pub enum Problem {
     TooDeep {
         limit: usize,
     },
+    /// More hedges on one term than `limit` (each nests one level).
+    TooManyHedges {
+        limit: usize,
+    },
     // Names.
     Duplicate {
         what: &'static str,
@@ -274,6 +278,10 @@ pub enum Problem {
         what: &'static str,
         name: String,
     },
+    FllDuplicate {
+        what: &'static str,
+        name: String,
+    },
     TooLarge {
         what: String,
         limit: usize,
@@ -379,6 +387,11 @@ pub enum Problem {
     },
 }
 
+/// Nesting deeper than this (brackets, `not`s, a chain of hedges) is
+/// refused by every reader, so that no input can exhaust the stack of
+/// whatever walks a condition (`syntax::MAX_NESTING`).
+pub const MAX_NESTING: usize = 64;
+
 /// The maximum number of points of an output grid.
 pub const MAX_GRID_POINTS: usize = 1_000_000;
 
@@ -396,6 +409,7 @@ impl Problem {
             Syntax { .. } => "E0001",
             NotUtf8 => "E0002",
             TooDeep { .. } => "E0003",
+            TooManyHedges { .. } => "E0004",
             Duplicate { .. } => "E0101",
             UnknownTerm { .. } => "E0102",
             TermOfOtherVariable { .. } => "E0103",
@@ -451,6 +465,7 @@ impl Problem {
             FllUnsupported { .. } => "E0501",
             FllSyntax { .. } => "E0502",
             FllUnknownName { .. } => "E0503",
+            FllDuplicate { .. } => "E0504",
             FisUnsupported { .. } => "E0511",
             FisSyntax { .. } => "E0512",
             FisCount { .. } => "E0513",
@@ -489,6 +504,13 @@ impl Problem {
                 "the file is not UTF-8 text".into(),
                 "this byte is not valid UTF-8".into(),
                 Some("rule files are plain UTF-8 text; is this the right file?".into()),
+            ),
+            TooManyHedges { limit } => (
+                format!("more than {limit} hedges on one term"),
+                "one hedge too many".into(),
+                Some(format!(
+                    "each hedge nests the condition one level deeper: keep at most {limit}"
+                )),
             ),
             TooDeep { limit } => (
                 format!("brackets or `not`s nested more than {limit} deep"),
@@ -917,6 +939,11 @@ impl Problem {
                 format!("unknown {what} `{name}`"),
                 format!("no {what} of this name"),
                 None,
+            ),
+            FllDuplicate { what, name } => (
+                format!("the {what} `{name}` is declared more than once"),
+                "declared again here".into(),
+                Some(format!("rename or remove one of the declarations of `{name}`")),
             ),
             TooLarge { what, limit } => (
                 format!("the controller has too many {what}: more than {limit}"),

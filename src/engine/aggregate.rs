@@ -69,7 +69,7 @@ impl Engine {
                 value = setting.default.unwrap_or(f64::NAN);
             }
             if setting.lock_range {
-                value = value.clamp(table.min, table.max);
+                value = super::clamp(value, table.min, table.max);
             }
             self.previous[output] = value;
             self.decision[output] = value;

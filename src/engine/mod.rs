@@ -276,7 +276,7 @@ impl Engine {
                     input: input.name.clone(),
                 });
             }
-            let x = value.clamp(input.min, input.max);
+            let x = clamp(value, input.min, input.max);
             self.used[index] = x;
             let terms = input.first_term..input.first_term + input.term_names.len();
             for t in terms {
@@ -374,6 +374,16 @@ impl Engine {
             &mut self.remaining,
             stages,
         )
+    }
+}
+
+/// `value.clamp(min, max)` for a well-formed universe; `value` itself for a
+/// NaN or empty one (a caller that skipped `check`), where `clamp` panics.
+pub(crate) fn clamp(value: f64, min: f64, max: f64) -> f64 {
+    if min <= max {
+        value.clamp(min, max)
+    } else {
+        value
     }
 }
 

@@ -253,3 +253,25 @@ fn an_output_with_a_two_bump_term_takes_the_dense_pass_with_the_same_answers() {
     // At x = 0.8 C (H = 0.8) wins on 0.4 .. 0.5, where Right is 0: `smallest` takes 0.4.
     assert!(close(e.decide(&[0.8]).expect("valid")[0], 0.4));
 }
+
+#[test]
+fn a_nan_universe_that_skipped_check_gives_no_panic() {
+    let text = base(
+        "behaviour a { table (x) => (y) { Hi => C } }",
+        "priority a  tiebreak y largest",
+    );
+    let (mut controller, _) = engine(&text);
+    controller.inputs[0].min = f64::NAN;
+    let mut e = Engine::new(crate::compile::compile(&controller));
+    assert!(e.decide(&[0.5]).is_ok());
+    // An aggregate output locked to a NaN range, from FLL.
+    let fll = "InputVariable: x\n  range: 0 1\n  term: a Triangle 0 0.5 1\n\
+OutputVariable: y\n  range: 0 1\n  lock-range: true\n  default: 0\n  term: b Triangle 0 0.5 1\n\
+RuleBlock: r\n  rule: if x is a then y is b\n";
+    let (mut controller, diagnostics) = crate::interchange::fll::import(fll);
+    assert!(diagnostics.is_empty(), "{diagnostics:?}");
+    controller.outputs[0].min = f64::NAN;
+    controller.inputs[0].max = f64::NAN;
+    let mut e = Engine::new(crate::compile::compile(&controller));
+    assert!(e.decide(&[0.5]).is_ok());
+}

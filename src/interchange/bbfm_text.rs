@@ -91,7 +91,16 @@ impl Writer<'_> {
             self.behaviour(index, behaviour);
         }
         let fusion = self.controller.fusion.clone();
-        self.fusion(None, &fusion);
+        // An empty file has no fusion block (nor needs one); an empty
+        // `priority` would not read back.
+        let empty = self.controller.behaviours.is_empty()
+            && self.controller.outputs.is_empty()
+            && self.controller.alternatives.is_empty()
+            && matches!(&fusion, Fusion::Lexicographic { priority, tolerance, tiebreaks, .. }
+                if priority.is_empty() && *tolerance == 0.0 && tiebreaks.is_empty());
+        if !empty {
+            self.fusion(None, &fusion);
+        }
         for alternative in self.controller.alternatives.clone() {
             self.fusion(Some(&alternative.name), &alternative.fusion);
         }
@@ -247,7 +256,7 @@ impl Writer<'_> {
         let [Antecedent::Is { input, term }] = parts.as_slice() else {
             return false;
         };
-        if rule.weight != 1.0 || !rule.allow.is_empty() {
+        if rule.weight != 1.0 {
             return false;
         }
         let variable = &self.controller.inputs[*input];
@@ -276,9 +285,15 @@ impl Writer<'_> {
             ));
             String::new()
         };
+        // `@allow` goes on the row (a rule's would make it no row).
+        let allow = if rule.allow.is_empty() {
+            String::new()
+        } else {
+            format!("    @allow({})\n", lint_list(&rule.allow))
+        };
         let _ = writeln!(
             self.out,
-            "  table ({}) => ({}) {{\n    {label}{} => {}\n  }}",
+            "  table ({}) => ({}) {{\n{allow}    {label}{} => {}\n  }}",
             variable.name,
             outputs.join(", "),
             variable.terms[*term].name,

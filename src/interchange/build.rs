@@ -2,12 +2,26 @@
 //! behaviour per block under the aggregate fusion, judged by its own tool's
 //! rules rather than bbfm's coverage lint.
 
+use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::Hedge;
 use crate::ir::{
     AggregateOutput, Antecedent, Behaviour, Consequent, Controller, Fusion, HedgedConclusion,
     IR_VERSION, Operators, Rule, Variable,
 };
 use crate::source::Span;
+
+/// `value`, read at `span`, if it is a finite number (or an infinity where
+/// `infinity_allowed`, binary's direction): NaN and infinities are E0201 at
+/// the number, as the rule language reports them.
+// Read once per number, so a large error costs nothing worth boxing.
+#[allow(clippy::result_large_err)]
+pub fn finite(value: f64, span: Span, infinity_allowed: bool) -> Result<f64, Diagnostic> {
+    if value.is_finite() || (infinity_allowed && value.is_infinite()) {
+        Ok(value)
+    } else {
+        Err(Problem::NotFinite.at(span))
+    }
+}
 
 /// A rule as a reader parsed it: all of the IR's rule but its label and place.
 #[derive(Debug, PartialEq)]

@@ -276,3 +276,24 @@ fusion lexicographic { priority b  tolerance 0  tiebreak u largest }",
         ]
     );
 }
+
+#[test]
+fn a_hedge_chain_longer_than_the_nesting_limit_is_e0004_at_the_first_extra_hedge() {
+    let text = |n: usize| {
+        format!(
+            "input x in [0, 1] {{ A = triangle(0, 0.5, 1) }}
+output u in [0, 1] step 0.1 {{ L = triangle(0, 0, 1) }}
+behaviour b {{ rule if x is {}A then u is L }}
+fusion lexicographic {{ priority b  tiebreak u smallest }}",
+            "very ".repeat(n)
+        )
+    };
+    let (_, diagnostics) = lower_text(&text(crate::syntax::MAX_NESTING));
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    let long = text(200_000);
+    let (_, diagnostics) = lower_text(&long);
+    let codes: Vec<_> = diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(codes, ["E0004"]);
+    let at = long.find("very").unwrap() + 5 * crate::syntax::MAX_NESTING;
+    assert_eq!(diagnostics[0].span.start, at);
+}

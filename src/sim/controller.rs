@@ -223,7 +223,7 @@ impl FuzzyController {
         let initial: Vec<f64> = tables
             .outputs
             .iter()
-            .map(|o| 0.0_f64.clamp(o.min, o.max))
+            .map(|o| crate::engine::clamp(0.0, o.min, o.max))
             .collect();
         Ok(FuzzyController {
             values: vec![0.0; inputs.len()],

@@ -18,7 +18,7 @@ use pest::Parser;
 
 /// Brackets nested deeper than this are refused before parsing, so that no
 /// input can exhaust the stack of the recursive-descent parser.
-pub const MAX_NESTING: usize = 64;
+pub const MAX_NESTING: usize = crate::diagnostic::MAX_NESTING;
 
 /// Parses a whole file.
 pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {

@@ -546,3 +546,130 @@ fn profiles_change_an_imported_engines_conventions_only() {
     let unknown = bbfm(&["eval", fan, "--profile", "octave"]);
     assert_eq!(unknown.status.code(), Some(2));
 }
+
+/// The first `error[CODE]` bbfm prints on stderr.
+fn first_error(out: &std::process::Output) -> String {
+    let errors = text(&out.stderr);
+    errors
+        .lines()
+        .find(|l| l.starts_with("error["))
+        .unwrap_or_else(|| panic!("no coded error: {errors}"))
+        .to_string()
+}
+
+#[test]
+fn hostile_inputs_end_in_located_errors_never_a_panic_or_an_internal_error() {
+    let fll = |range: &str, term: &str, rule: &str| {
+        format!(
+            "InputVariable: x\n  range: {range}\n  term: {term}\n\
+OutputVariable: y\n  range: 0 1\n  lock-range: true\n  default: 0\n  term: b Triangle 0 0.5 1\n\
+RuleBlock: r\n  rule: {rule}\n"
+        )
+    };
+    let cases = [
+        (
+            "discrete-nan.fll",
+            fll("0 1", "a Discrete nan 0 1 1", "if x is a then y is b"),
+            "lint",
+            "error[E0201]",
+        ),
+        (
+            "range-nan.fll",
+            fll("nan 1", "a Triangle 0 0.5 1", "if x is a then y is b"),
+            "eval",
+            "error[E0201]",
+        ),
+        (
+            "deep-brackets.fll",
+            fll(
+                "0 1",
+                "a Triangle 0 0.5 1",
+                &format!(
+                    "if {}x is a{} then y is b",
+                    "(".repeat(10_000),
+                    ")".repeat(10_000)
+                ),
+            ),
+            "check",
+            "error[E0003]",
+        ),
+        (
+            "hedge-chain.fll",
+            fll(
+                "0 1",
+                "a Triangle 0 0.5 1",
+                &format!("if x is {}a then y is b", "very ".repeat(100_000)),
+            ),
+            "lint",
+            "error[E0004]",
+        ),
+        (
+            "duplicate.fll",
+            "InputVariable: x\n  range: 0 1\nInputVariable: x\n  range: 0 1\n".into(),
+            "import",
+            "error[E0504]",
+        ),
+    ];
+    for (name, body, command, expected) in cases {
+        let file = scratch(name, body.as_bytes());
+        let file = file.to_str().expect("utf-8 path");
+        let out = match command {
+            "eval" => bbfm(&["eval", file, "--set", "x=0.5"]),
+            _ => bbfm(&[command, file]),
+        };
+        assert_eq!(out.status.code(), Some(1), "{name}: {}", text(&out.stderr));
+        assert!(
+            first_error(&out).starts_with(expected),
+            "{name}: {}",
+            text(&out.stderr)
+        );
+    }
+    let fcl = std::fs::read_to_string(root().join("tests/data/fcl/ok/tipper_points.fcl"))
+        .expect("fixture");
+    let nan = scratch(
+        "range-nan.fcl",
+        fcl.replacen("RANGE := (0", "RANGE := (nan", 1).as_bytes(),
+    );
+    let out = bbfm(&[
+        "eval",
+        nan.to_str().expect("utf-8 path"),
+        "--set",
+        "service=5",
+        "--set",
+        "food=5",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(first_error(&out).starts_with("error[E0201]"));
+    // What passes check imports, and what is imported reads back.
+    for (name, body, from) in [
+        ("empty.bbfm", String::new(), "bbfm"),
+        (
+            "allow-row.bbfm",
+            "input x in [0, 1] { A = triangle(0, 0, 1) }
+output u in [0, 1] step 0.5 { L = triangle(0, 0, 1) }
+behaviour b {
+  table (x) => (u) {
+    @allow(duplicate-rules)
+    A => L
+  }
+}
+fusion lexicographic { priority b  tiebreak u largest }
+"
+            .into(),
+            "bbfm",
+        ),
+    ] {
+        let file = scratch(name, body.as_bytes());
+        let out = bbfm(&["import", file.to_str().expect("utf-8 path"), "--from", from]);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", text(&out.stderr));
+    }
+    for profile in ["matlab", "fuzzylite", "pyfuzzylite"] {
+        let out = bbfm(&["import", "tests/data/fll/fan.fll", "--profile", profile]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{profile}: {}",
+            text(&out.stderr)
+        );
+    }
+}

@@ -22,6 +22,12 @@ pub const CODES: &[Code] = &[
         doc: "A norm, defuzzifier, term class or activation that fuzzylite lacks; the help suggests the nearest.",
     },
     Code {
+        code: "E0504",
+        name: "fll-duplicate",
+        summary: "an FLL variable or rule block declared twice",
+        doc: "Two variables (inputs and outputs share one namespace) or two rule blocks of one name: a rule could not say which it means. Rename or remove one. (A term name a variable repeats is fuzzylite's: it means the last term.)",
+    },
+    Code {
         code: "E0511",
         name: "fis-unsupported",
         summary: "a FIS construct bbfm does not import",
@@ -85,7 +91,7 @@ pub const CODES: &[Code] = &[
         code: "E0534",
         name: "fcl-duplicate",
         summary: "an FCL name declared twice",
-        doc: "A variable, term or rule block declared twice; keep one.",
+        doc: "A variable, term, rule block or rule label (within its block) declared twice; keep one.",
     },
     Code {
         code: "E0535",

@@ -21,4 +21,10 @@ pub const CODES: &[Code] = &[
         summary: "brackets or `not`s nested more than 64 deep",
         doc: "Expressions nested deeper than 64 levels are refused rather than risking the stack. Split the condition into simpler rules, or remove redundant brackets.\n\nExample: `not not not ... x is N` 65 times.",
     },
+    Code {
+        code: "E0004",
+        name: "hedge-chain-too-long",
+        summary: "more than 64 hedges on one term",
+        doc: "Every hedge nests the condition (or conclusion) one level deeper, so a chain of more than 64 hedges on one term is refused rather than risking the stack, in the rule language and in every imported format (FLL, FCL). No sensible rule needs so many: `very very very` is already rare.\n\nExample: `x is very very ... very A` with 65 `very`s.",
+    },
 ];

@@ -90,7 +90,7 @@ pub use write::write;
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 use crate::interchange::build;
-use crate::ir::{AggregateOutput, Behaviour, Controller, Operators, Term, Variable};
+use crate::ir::{AggregateOutput, Behaviour, Controller, Operators, Rule, Term, Variable};
 use crate::source::Span;
 use lex::{Kind, Statement, Token};
 use names::Method;
@@ -729,6 +729,21 @@ impl<'a> Importer<'a> {
             match rules::parse(body, end, &self.inputs, &self.outputs) {
                 Ok(parsed) => {
                     self.diagnostics.extend(parsed.warning);
+                    // A label names one rule of its block (bbfm's rule
+                    // language refuses a repeated one too).
+                    let first = label
+                        .as_ref()
+                        .and_then(|l| rules.iter().find(|r: &&Rule| &r.label == l));
+                    if let (Some(first), Some(label)) = (first, &label) {
+                        let diagnostic = Problem::FclDuplicate {
+                            what: "rule label",
+                            name: label.clone(),
+                        }
+                        .at(statement.tokens[1].span)
+                        .with_note(first.span, "first declared here");
+                        self.diagnostics.push(diagnostic);
+                        continue;
+                    }
                     let label = label.unwrap_or_else(|| format!("#{}", rules.len() + 1));
                     rules.push(parsed.rule.labelled(label, statement.span()));
                 }

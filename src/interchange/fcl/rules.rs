@@ -57,6 +57,7 @@ pub fn parse(
             _ => None,
         }
         .ok_or_else(|| syntax("a weight", token))?;
+        weight = crate::interchange::build::finite(weight, token.span, false)?;
         weight_span = token.span;
     }
     if let Some(token) = parser.peek() {
@@ -99,7 +100,7 @@ fn hedge(token: &Token) -> Option<Option<Hedge>> {
 }
 
 /// Deeper brackets than this are refused rather than risking the stack.
-const MAX_DEPTH: usize = 64;
+const MAX_DEPTH: usize = crate::diagnostic::MAX_NESTING;
 
 struct Parser<'t, 'a> {
     tokens: &'t [Token<'a>],
@@ -232,6 +233,10 @@ impl<'a> Parser<'_, 'a> {
         let term = loop {
             let token = self.next("a term")?;
             match hedge(&token) {
+                Some(_) if hedges.len() == MAX_DEPTH => {
+                    let limit = MAX_DEPTH;
+                    return Err(Problem::TooManyHedges { limit }.at(token.span));
+                }
                 Some(h) => hedges.push(h),
                 None => break token,
             }

@@ -78,9 +78,13 @@ pub fn range(statement: &Statement) -> Result<(f64, f64), Diagnostic> {
     symbol(statement, 1, ":=")?;
     let bracketed = statement.tokens.get(2).is_some_and(|t| t.is_symbol("("));
     let at = 2 + usize::from(bracketed);
-    let min = number(token(statement, at, "a number")?)?;
+    let finite = |at| {
+        let token = token(statement, at, "a number")?;
+        crate::interchange::build::finite(number(token)?, token.span, false)
+    };
+    let min = finite(at)?;
     symbol(statement, at + 1, "..")?;
-    let max = number(token(statement, at + 2, "a number")?)?;
+    let max = finite(at + 2)?;
     if bracketed {
         symbol(statement, at + 3, ")")?;
     }

@@ -61,7 +61,7 @@ pub fn parse(definition: &[Token], whole: Span, inputs: usize) -> Result<ParsedS
         };
         return Ok(ParsedShape {
             shape: Shape::Constant {
-                value: number(only)?,
+                value: finite(only)?,
             },
             param_spans: vec![only.span],
         });
@@ -96,7 +96,13 @@ pub fn parse(definition: &[Token], whole: Span, inputs: usize) -> Result<ParsedS
         if token.is_symbol("(") || token.is_symbol(")") || token.is_symbol(",") {
             continue;
         }
-        parameters.push(number(token)?);
+        let value = number(token)?;
+        // fuzzylite writes Binary's direction as `inf` or `-inf`.
+        let infinity = first.text == "Binary"
+            && crate::membership::infinity_allowed("binary", parameters.len());
+        parameters.push(crate::interchange::build::finite(
+            value, token.span, infinity,
+        )?);
         spans.push(token.span);
     }
     let shape = if jfuzzylogic_keyword {
@@ -136,6 +142,11 @@ fn number(token: &Token) -> Result<f64, Diagnostic> {
         .ok()
         .filter(|_| token.kind == Kind::Number)
         .ok_or_else(|| syntax("a number", &token.found(), token.span))
+}
+
+/// A number that is finite (E0201 at it otherwise).
+fn finite(token: &Token) -> Result<f64, Diagnostic> {
+    crate::interchange::build::finite(number(token)?, token.span, false)
 }
 
 fn arity(name: &Token, expected: usize, found: usize, whole: Span) -> Diagnostic {
@@ -252,12 +263,12 @@ fn point_list(definition: &[Token], whole: Span) -> Result<ParsedShape, Diagnost
         let x = rest
             .get(1)
             .ok_or_else(|| syntax("a number", "the end of the statement", whole))?;
-        let x_value = number(x)?;
+        let x_value = finite(x)?;
         expect(2, ",", rest)?;
         let y = rest
             .get(3)
             .ok_or_else(|| syntax("a number", "the end of the statement", whole))?;
-        let y_value = number(y)?;
+        let y_value = finite(y)?;
         expect(4, ")", rest)?;
         points.push((x_value, y_value));
         spans.push(x.span);

@@ -239,3 +239,70 @@ fn garbage_never_panics() {
         let _ = import(text);
     }
 }
+
+#[test]
+fn a_non_finite_number_is_e0201_at_the_number() {
+    let text = "FUNCTION_BLOCK f
+VAR_INPUT x : REAL; END_VAR
+VAR_OUTPUT y : REAL; END_VAR
+FUZZIFY x
+  RANGE := (nan .. 10);
+  TERM a := (0, 0) (inf, 1);
+  TERM b := Binary 0 inf;
+  TERM e := Triangle 0 1 2;
+END_FUZZIFY
+DEFUZZIFY y
+  RANGE := (0 .. 1);
+  TERM c := Triangle 0 nan 1;
+  TERM d := nan;
+  TERM f := Triangle 0 1 2;
+  METHOD : COG;
+  DEFAULT := nan;
+END_DEFUZZIFY
+RULEBLOCK r
+  RULE 1 : IF x IS e THEN y IS f WITH nan;
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+";
+    let (_, diagnostics) = import(text);
+    let found: Vec<_> = diagnostics
+        .iter()
+        .map(|d| (d.code, &text[d.span.range()]))
+        .collect();
+    assert_eq!(
+        found,
+        [
+            ("E0201", "nan"),
+            ("E0201", "inf"),
+            ("E0201", "nan"),
+            ("E0201", "nan"),
+            ("E0201", "nan")
+        ]
+    );
+}
+
+#[test]
+fn a_long_hedge_chain_is_refused_at_its_first_extra_hedge() {
+    let text = DIMMER.replacen(
+        "is very DARK",
+        &format!("is {}DARK", "very ".repeat(100_000)),
+        1,
+    );
+    assert_ne!(text, DIMMER);
+    let (_, diagnostics) = import(&text);
+    let codes: Vec<_> = diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(codes, ["E0004"]);
+}
+
+#[test]
+fn a_repeated_rule_label_is_e0534_at_the_repeat() {
+    let text = DIMMER.replace("RULE 2 :", "RULE 1 :");
+    assert_ne!(text, DIMMER);
+    let (_, diagnostics) = import(&text);
+    let found: Vec<_> = diagnostics
+        .iter()
+        .map(|d| (d.code, &text[d.span.range()]))
+        .collect();
+    assert_eq!(found, [("E0534", "1")]);
+    assert_eq!(diagnostics[0].span.start, text.rfind("RULE 1").unwrap() + 5);
+}

@@ -83,6 +83,9 @@ struct Importer<'a> {
     /// weighted output reads as fuzzylite's fallback UnboundedSum.
     no_aggregation: Vec<bool>,
     blocks: Vec<Block<'a>>,
+    /// Variables that repeat an earlier one's name (reported): whether an
+    /// output, and the index; dropped before the rules are read.
+    duplicates: Vec<(bool, usize)>,
     diagnostics: Vec<Diagnostic>,
 }
 
@@ -94,6 +97,7 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
         settings: Vec::new(),
         no_aggregation: Vec::new(),
         blocks: Vec::new(),
+        duplicates: Vec::new(),
         diagnostics: Vec::new(),
     };
     let mut section = Section::None;
@@ -132,6 +136,15 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
 }
 
 impl<'a> Importer<'a> {
+    /// How many variables of `key`'s kind are read so far.
+    fn len(&self, key: &str) -> usize {
+        if key == "OutputVariable" {
+            self.outputs.len()
+        } else {
+            self.inputs.len()
+        }
+    }
+
     fn error(&mut self, problem: Problem, span: Span) {
         self.diagnostics.push(problem.at(span));
     }
@@ -155,6 +168,25 @@ impl<'a> Importer<'a> {
         match line.key {
             "Engine" => return Section::Engine,
             "InputVariable" | "OutputVariable" => {
+                let first = self
+                    .inputs
+                    .iter()
+                    .chain(&self.outputs)
+                    .find(|v| v.name == line.value);
+                if let Some(first) = first {
+                    let first = first.span;
+                    self.diagnostics.push(
+                        Problem::FllDuplicate {
+                            what: "variable",
+                            name: line.value.into(),
+                        }
+                        .at(line.value_span())
+                        .with_note(first, "first declared here"),
+                    );
+                    // Read its section for its own errors, then drop it.
+                    self.duplicates
+                        .push((line.key == "OutputVariable", self.len(line.key)));
+                }
                 let variable = Variable {
                     name: line.value.to_string(),
                     min: 0.0,
@@ -192,6 +224,17 @@ impl<'a> Importer<'a> {
                 return Section::Output;
             }
             "RuleBlock" => {
+                if let Some(first) = self.blocks.iter().find(|b| b.name == line.value) {
+                    let first = first.span;
+                    self.diagnostics.push(
+                        Problem::FllDuplicate {
+                            what: "rule block",
+                            name: line.value.into(),
+                        }
+                        .at(line.value_span())
+                        .with_note(first, "first declared here"),
+                    );
+                }
                 self.blocks.push(Block {
                     name: match line.value {
                         "" => format!("block{}", self.blocks.len() + 1),
@@ -230,7 +273,15 @@ impl<'a> Importer<'a> {
         match line.key {
             "enabled" => self.enabled(&line),
             "range" => match numbers(&line)[..] {
-                [Some(min), Some(max)] => {
+                [Some((min, min_span)), Some((max, max_span))] => {
+                    let finite = [(min, min_span), (max, max_span)]
+                        .into_iter()
+                        .filter_map(|(v, span)| build::finite(v, span, false).err())
+                        .collect::<Vec<_>>();
+                    if !finite.is_empty() {
+                        self.diagnostics.extend(finite);
+                        return;
+                    }
                     variable.min = min;
                     variable.max = max;
                     variable.universe_span = line.value_span();
@@ -302,9 +353,20 @@ impl<'a> Importer<'a> {
             return self.unsupported(format!("the term shape `{kind}`"), kind_span);
         }
         let mut parameters = Vec::new();
-        for &(word, span) in &words[2..] {
+        for (index, &(word, span)) in words[2..].iter().enumerate() {
             match word.parse::<f64>() {
-                Ok(value) => parameters.push(value),
+                Ok(value) => {
+                    // fuzzylite writes Binary's direction as `inf` or `-inf`.
+                    let infinity =
+                        kind == "Binary" && crate::membership::infinity_allowed("binary", index);
+                    match build::finite(value, span, infinity) {
+                        Ok(value) => parameters.push(value),
+                        Err(diagnostic) => {
+                            self.diagnostics.push(diagnostic);
+                            return;
+                        }
+                    }
+                }
                 Err(_) => {
                     self.error(
                         Problem::FllSyntax {
@@ -454,6 +516,15 @@ impl<'a> Importer<'a> {
     }
 
     fn finish(mut self) -> (Controller, Vec<Diagnostic>) {
+        for &(output, index) in self.duplicates.iter().rev() {
+            if output {
+                self.outputs.remove(index);
+                self.settings.remove(index);
+                self.no_aggregation.remove(index);
+            } else {
+                self.inputs.remove(index);
+            }
+        }
         let names = Names {
             inputs: &self.inputs,
             outputs: &self.outputs,
@@ -536,8 +607,11 @@ fn needs(antecedent: &crate::ir::Antecedent, and: bool) -> bool {
     }
 }
 
-fn numbers(line: &Line) -> Vec<Option<f64>> {
-    line.words().iter().map(|(w, _)| w.parse().ok()).collect()
+fn numbers(line: &Line) -> Vec<Option<(f64, Span)>> {
+    line.words()
+        .iter()
+        .map(|&(w, span)| w.parse().ok().map(|v| (v, span)))
+        .collect()
 }
 
 fn boolean(line: &Line) -> Option<bool> {

@@ -7,7 +7,7 @@
 // A rule fails at most once, so a large error costs nothing worth boxing.
 #![allow(clippy::result_large_err)]
 
-use crate::diagnostic::{Diagnostic, Problem};
+use crate::diagnostic::{Diagnostic, MAX_NESTING, Problem};
 use crate::fuzzy::{Hedge, Vocabulary};
 use crate::interchange::build;
 use crate::ir::{Antecedent, Consequent, Variable};
@@ -39,6 +39,7 @@ pub fn parse(text: &str, offset: usize, names: &Names) -> Result<ParsedRule, Dia
     let mut parser = Parser {
         tokens,
         at: 0,
+        depth: 0,
         names,
         end: Span::new(offset + text.len(), offset + text.len()),
     };
@@ -58,6 +59,7 @@ pub fn parse(text: &str, offset: usize, names: &Names) -> Result<ParsedRule, Dia
     if parser.eat("with") {
         let token = parser.next("a weight")?;
         weight = token.text.parse().map_err(|_| syntax("a weight", token))?;
+        weight = build::finite(weight, token.span, false)?;
         weight_span = token.span;
     }
     if let Some(token) = parser.peek() {
@@ -127,6 +129,8 @@ enum Place {
 struct Parser<'a, 'n> {
     tokens: Vec<Token<'a>>,
     at: usize,
+    /// Brackets open around the token at `at`.
+    depth: usize,
     names: &'n Names<'n>,
     end: Span,
 }
@@ -190,8 +194,16 @@ impl<'a> Parser<'a, '_> {
     }
 
     fn primary(&mut self) -> Result<Antecedent, Diagnostic> {
-        if self.eat("(") {
-            let inner = self.disjunction()?;
+        if let Some(open) = self.peek().filter(|t| t.text == "(") {
+            // As the rule language and FCL: no input exhausts the stack.
+            if self.depth == MAX_NESTING {
+                return Err(Problem::TooDeep { limit: MAX_NESTING }.at(open.span));
+            }
+            self.at += 1;
+            self.depth += 1;
+            let inner = self.disjunction();
+            self.depth -= 1;
+            let inner = inner?;
             self.expect(")")?;
             return Ok(inner);
         }
@@ -223,6 +235,10 @@ impl<'a> Parser<'a, '_> {
         loop {
             let token = self.next("a term")?;
             if let Some(h) = hedge(token.text) {
+                if hedges.len() == MAX_NESTING {
+                    let limit = MAX_NESTING;
+                    return Err(Problem::TooManyHedges { limit }.at(token.span));
+                }
                 hedges.push(h);
                 continue;
             }
@@ -269,6 +285,10 @@ impl<'a> Parser<'a, '_> {
                 }
                 .at(token.span));
             };
+            if hedges.len() == MAX_NESTING {
+                let limit = MAX_NESTING;
+                return Err(Problem::TooManyHedges { limit }.at(token.span));
+            }
             hedges.push(h);
             token = self.next("a term")?;
         }

@@ -117,3 +117,85 @@ RuleBlock:
     let y = engine.decide(&[0.3]).expect("decides")[0];
     assert!((y - 0.36153846153846153).abs() < 1e-12, "{y}");
 }
+
+#[test]
+fn a_non_finite_number_is_e0201_at_the_number() {
+    let text = "InputVariable: x\n  range: nan 1\n  term: t Discrete nan 0 1 1\n  term: u Binary 0 inf\n\
+OutputVariable: y\n  range: 0 inf\n  default: nan\n  term: b Triangle 0 0.5 1\n  term: c Triangle 0 0.5 -inf\n\
+RuleBlock: r\n  rule: if x is u then y is b with nan\n";
+    let (_, diagnostics) = import(text);
+    let found: Vec<_> = diagnostics
+        .iter()
+        .map(|d| (d.code, &text[d.span.range()]))
+        .collect();
+    assert_eq!(
+        found,
+        [
+            ("E0201", "nan"),
+            ("E0201", "nan"),
+            ("E0201", "inf"),
+            ("E0201", "-inf"),
+            ("E0201", "nan")
+        ]
+    );
+    assert_eq!(diagnostics[0].span.start, text.find("nan").unwrap());
+}
+
+#[test]
+fn deep_brackets_and_long_hedge_chains_are_refused_at_their_place() {
+    let rule = |condition: String| DIMMER.replace("if Ambient is very DARK", &condition);
+    let deep = rule(format!(
+        "if {}Ambient is DARK{}",
+        "(".repeat(10_000),
+        ")".repeat(10_000)
+    ));
+    let (_, diagnostics) = import(&deep);
+    assert_eq!(diagnostics.len(), 1, "{diagnostics:?}");
+    assert_eq!(diagnostics[0].code, "E0003");
+    let first = deep.find("((").unwrap();
+    assert_eq!(
+        diagnostics[0].span.start,
+        first + crate::diagnostic::MAX_NESTING
+    );
+    let (_, diagnostics) = import(&rule(format!(
+        "if {}Ambient is DARK{}",
+        "(".repeat(64),
+        ")".repeat(64)
+    )));
+    assert!(diagnostics.is_empty(), "{diagnostics:?}");
+    for hedged in [
+        rule(format!("if Ambient is {}DARK", "very ".repeat(100_000))),
+        DIMMER.replace(
+            "Power is HIGH",
+            &format!("Power is {}HIGH", "very ".repeat(100_000)),
+        ),
+    ] {
+        let (_, diagnostics) = import(&hedged);
+        let codes: Vec<_> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(codes, ["E0004"]);
+    }
+}
+
+#[test]
+fn a_repeated_variable_or_rule_block_is_e0504_at_the_repeat() {
+    let text = "InputVariable: x\n  range: 0 1\n  term: a Triangle 0 0.5 1\n\
+InputVariable: x\n  range: 0 2\n  term: b Triangle 0 0.5 1\n\
+OutputVariable: x\n  range: 0 1\n  term: c Triangle 0 0.5 1\n\
+OutputVariable: y\n  range: 0 1\n  term: c Triangle 0 0.5 1\n\
+RuleBlock: r\n  rule: if x is a then y is c\nRuleBlock: r\n  rule: if x is a then y is c\n";
+    let (controller, diagnostics) = import(text);
+    let found: Vec<_> = diagnostics
+        .iter()
+        .map(|d| (d.code, &text[d.span.range()], d.notes.len()))
+        .collect();
+    assert_eq!(
+        found,
+        [("E0504", "x", 1), ("E0504", "x", 1), ("E0504", "r", 1)]
+    );
+    assert_eq!(
+        diagnostics[0].span.start,
+        text.find("x\n  range: 0 2").unwrap()
+    );
+    assert_eq!((controller.inputs.len(), controller.outputs.len()), (1, 1));
+    assert_eq!(controller.inputs[0].max, 1.0);
+}

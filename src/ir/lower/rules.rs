@@ -390,6 +390,12 @@ impl Lowering {
         for conclusion in &rule.consequents {
             let (variable, term) = (&conclusion.variable, &conclusion.term);
             // Written left to right, applied right to left.
+            if let Some(extra) = conclusion.hedges.get(crate::syntax::MAX_NESTING) {
+                let limit = crate::syntax::MAX_NESTING;
+                self.error(Problem::TooManyHedges { limit }.at(extra.span));
+                ok = false;
+                continue;
+            }
             for hedge in conclusion.hedges.iter().rev() {
                 self.aggregate_only
                     .push(("a hedged conclusion", hedge.span));
@@ -461,6 +467,13 @@ impl Lowering {
                         Antecedent::Is { input, term }
                     }
                 };
+                // Each hedge nests one level: refuse a chain that could
+                // exhaust the stack of whatever walks the condition.
+                if let Some(extra) = hedges.get(crate::syntax::MAX_NESTING) {
+                    let limit = crate::syntax::MAX_NESTING;
+                    self.error(Problem::TooManyHedges { limit }.at(extra.span));
+                    return None;
+                }
                 // The hedge nearest the term applies first.
                 Some(hedges.iter().rev().fold(test, |inner, hedge| {
                     match hedge.text.as_str() {
