@@ -26,7 +26,8 @@ pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
         return (File::default(), vec![too_deep]);
     }
     let mut builder = build::Builder::new(text);
-    match BbfmParser::parse(Rule::file, text) {
+    let marked = mark_unclosed_braces(text);
+    match BbfmParser::parse(Rule::file, marked.as_deref().unwrap_or(text)) {
         Ok(mut pairs) => {
             let file = pairs.next().map(|p| builder.file(p)).unwrap_or_default();
             (file, builder.diagnostics)
@@ -54,6 +55,41 @@ fn reparse(rule: Rule, file: &str, piece: &str, offset: usize) -> Diagnostic {
             .at(Span::new(offset, offset + width))
         }
     }
+}
+
+/// What the grammar reads for a `{` that no `}` closes (see `lbrace`).
+const UNCLOSED_BRACE: u8 = 1;
+
+/// `text` with every `{` that no later `}` closes replaced by
+/// `UNCLOSED_BRACE` (one byte for one, so spans stay), or `None` if there
+/// is none (or the text has that byte already). The grammar's recovery
+/// swallows a `{ ... }` whole, trying at every `{`; for a `{` never closed
+/// that try scans to the end of the file and fails, so each such line cost
+/// the rest of the file. A `{` is closed exactly when a stack of braces,
+/// counting every character as the atomic recovery does, pops it.
+fn mark_unclosed_braces(text: &str) -> Option<String> {
+    if text.as_bytes().contains(&UNCLOSED_BRACE) {
+        return None;
+    }
+    let mut open = Vec::new();
+    for (i, byte) in text.bytes().enumerate() {
+        match byte {
+            b'{' => open.push(i),
+            b'}' => {
+                open.pop();
+            }
+            _ => {}
+        }
+    }
+    if open.is_empty() {
+        return None;
+    }
+    let mut bytes = text.as_bytes().to_vec();
+    for i in open {
+        bytes[i] = UNCLOSED_BRACE;
+    }
+    // One ASCII byte for another: still UTF-8.
+    String::from_utf8(bytes).ok()
 }
 
 /// The first bracket nested deeper than `MAX_NESTING`, ignoring comments. Depth starts again at every line that begins with an item

@@ -158,3 +158,21 @@ fn a_keyword_is_never_read_as_a_parameter() {
         diagnostics[0].message
     );
 }
+
+#[test]
+fn unclosed_braces_are_marked_and_recovery_stays_linear() {
+    assert_eq!(super::mark_unclosed_braces("a { b } c"), None);
+    assert_eq!(
+        super::mark_unclosed_braces("{ { } {").as_deref(),
+        Some("\u{1} { } \u{1}")
+    );
+    // Each `{` no `}` closes once made recovery scan the rest of the file:
+    // 6,000 such lines took seconds (quadratic), now milliseconds.
+    let text = format!("behaviour b {{\n{}", ") {\n".repeat(6_000));
+    let start = std::time::Instant::now();
+    let (_, diagnostics) = parse(&text);
+    assert!(!diagnostics.is_empty());
+    assert!(diagnostics.iter().all(|d| d.code == "E0001"));
+    let elapsed = start.elapsed();
+    assert!(elapsed < std::time::Duration::from_secs(3), "{elapsed:?}");
+}
