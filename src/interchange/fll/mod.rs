@@ -73,6 +73,8 @@ struct Block<'a> {
     rules: Vec<Line<'a>>,
     conjunction_none: bool,
     disjunction_none: bool,
+    /// Whether the name is made up (`RuleBlock:` without one).
+    generated: bool,
 }
 
 struct Importer<'a> {
@@ -224,7 +226,8 @@ impl<'a> Importer<'a> {
                 return Section::Output;
             }
             "RuleBlock" => {
-                if let Some(first) = self.blocks.iter().find(|b| b.name == line.value) {
+                let explicit = |b: &&Block| !b.generated && b.name == line.value;
+                if let Some(first) = self.blocks.iter().find(explicit) {
                     let first = first.span;
                     self.diagnostics.push(
                         Problem::FllDuplicate {
@@ -245,6 +248,7 @@ impl<'a> Importer<'a> {
                     rules: Vec::new(),
                     conjunction_none: true,
                     disjunction_none: true,
+                    generated: line.value.is_empty(),
                 });
                 return Section::Block;
             }
@@ -516,6 +520,15 @@ impl<'a> Importer<'a> {
     }
 
     fn finish(mut self) -> (Controller, Vec<Diagnostic>) {
+        // A made-up name gives way to every other block's.
+        for b in 0..self.blocks.len() {
+            while self.blocks[b].generated
+                && (0..self.blocks.len())
+                    .any(|o| o != b && self.blocks[o].name == self.blocks[b].name)
+            {
+                self.blocks[b].name.push('_');
+            }
+        }
         for &(output, index) in self.duplicates.iter().rev() {
             if output {
                 self.outputs.remove(index);

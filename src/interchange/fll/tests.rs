@@ -199,3 +199,17 @@ RuleBlock: r\n  rule: if x is a then y is c\nRuleBlock: r\n  rule: if x is a the
     assert_eq!((controller.inputs.len(), controller.outputs.len()), (1, 1));
     assert_eq!(controller.inputs[0].max, 1.0);
 }
+
+#[test]
+fn an_unnamed_rule_block_takes_a_name_no_other_block_has() {
+    let text =
+        "InputVariable: x\n  range: 0 1\nRuleBlock: block2\nRuleBlock:\nRuleBlock: block2_\n";
+    let (controller, diagnostics) = import(text);
+    assert!(diagnostics.is_empty(), "{diagnostics:?}");
+    let names: Vec<_> = controller
+        .behaviours
+        .iter()
+        .map(|b| b.name.as_str())
+        .collect();
+    assert_eq!(names, ["block2", "block2__", "block2_"]);
+}
