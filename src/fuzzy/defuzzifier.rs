@@ -55,21 +55,6 @@ impl Defuzzifier {
     }
 }
 
-const fn names(
-    bbfm: &'static str,
-    fuzzylite: &'static str,
-    fcl: &'static [&'static str],
-    matlab: &'static [&'static str],
-) -> Names {
-    Names {
-        bbfm,
-        fuzzylite,
-        fcl,
-        fcl_read: &[],
-        matlab,
-    }
-}
-
 impl Vocabulary for Defuzzifier {
     const WHAT: &'static str = "defuzzifier";
     // MATLAB's `som` and `lom` pick by |x|: the importer says where that is
@@ -77,41 +62,49 @@ impl Vocabulary for Defuzzifier {
     const TABLE: &'static [(Defuzzifier, Names)] = &[
         (
             Defuzzifier::Centroid,
-            names("centroid", "Centroid", &["COG"], &["centroid"]),
+            Names::new("centroid", "Centroid", &["COG"], &[], &["centroid"]),
         ),
         (
             Defuzzifier::Bisector,
-            names("bisector", "Bisector", &["COA"], &["bisector"]),
+            Names::new("bisector", "Bisector", &["COA"], &[], &["bisector"]),
         ),
         (
             Defuzzifier::MeanOfMaximum,
-            names("mean_of_maximum", "MeanOfMaximum", &["MM"], &["mom"]),
+            Names::new("mean_of_maximum", "MeanOfMaximum", &["MM"], &[], &["mom"]),
         ),
         (
             Defuzzifier::SmallestOfMaximum,
-            names(
+            Names::new(
                 "smallest_of_maximum",
                 "SmallestOfMaximum",
                 &["LM"],
+                &[],
                 &["som"],
             ),
         ),
         (
             Defuzzifier::LargestOfMaximum,
-            names("largest_of_maximum", "LargestOfMaximum", &["RM"], &["lom"]),
+            Names::new(
+                "largest_of_maximum",
+                "LargestOfMaximum",
+                &["RM"],
+                &[],
+                &["lom"],
+            ),
         ),
         (
             Defuzzifier::WeightedAverage,
-            names(
+            Names::new(
                 "weighted_average",
                 "WeightedAverage",
                 &["COGS"],
+                &[],
                 &["wtaver"],
             ),
         ),
         (
             Defuzzifier::WeightedSum,
-            names("weighted_sum", "WeightedSum", &["COGSS"], &["wtsum"]),
+            Names::new("weighted_sum", "WeightedSum", &["COGSS"], &[], &["wtsum"]),
         ),
     ];
 }

@@ -35,32 +35,16 @@ pub enum SNorm {
     UnboundedSum,
 }
 
-const fn names(
-    bbfm: &'static str,
-    fuzzylite: &'static str,
-    fcl: &'static [&'static str],
-    fcl_read: &'static [&'static str],
-    matlab: &'static [&'static str],
-) -> Names {
-    Names {
-        bbfm,
-        fuzzylite,
-        fcl,
-        fcl_read,
-        matlab,
-    }
-}
-
 impl Vocabulary for TNorm {
     const WHAT: &'static str = "t-norm";
     const TABLE: &'static [(TNorm, Names)] = &[
         (
             TNorm::Minimum,
-            names("minimum", "Minimum", &["MIN"], &[], &["min"]),
+            Names::new("minimum", "Minimum", &["MIN"], &[], &["min"]),
         ),
         (
             TNorm::AlgebraicProduct,
-            names(
+            Names::new(
                 "algebraic_product",
                 "AlgebraicProduct",
                 &["PROD"],
@@ -70,7 +54,7 @@ impl Vocabulary for TNorm {
         ),
         (
             TNorm::BoundedDifference,
-            names(
+            Names::new(
                 "bounded_difference",
                 "BoundedDifference",
                 &["BDIF"],
@@ -80,7 +64,7 @@ impl Vocabulary for TNorm {
         ),
         (
             TNorm::DrasticProduct,
-            names(
+            Names::new(
                 "drastic_product",
                 "DrasticProduct",
                 &["DPROD"],
@@ -90,11 +74,11 @@ impl Vocabulary for TNorm {
         ),
         (
             TNorm::EinsteinProduct,
-            names("einstein_product", "EinsteinProduct", &["EPROD"], &[], &[]),
+            Names::new("einstein_product", "EinsteinProduct", &["EPROD"], &[], &[]),
         ),
         (
             TNorm::HamacherProduct,
-            names(
+            Names::new(
                 "hamacher_product",
                 "HamacherProduct",
                 &["HPROD"],
@@ -104,7 +88,7 @@ impl Vocabulary for TNorm {
         ),
         (
             TNorm::NilpotentMinimum,
-            names(
+            Names::new(
                 "nilpotent_minimum",
                 "NilpotentMinimum",
                 &["NMIN"],
@@ -120,11 +104,11 @@ impl Vocabulary for SNorm {
     const TABLE: &'static [(SNorm, Names)] = &[
         (
             SNorm::Maximum,
-            names("maximum", "Maximum", &["MAX"], &[], &["max"]),
+            Names::new("maximum", "Maximum", &["MAX"], &[], &["max"]),
         ),
         (
             SNorm::AlgebraicSum,
-            names(
+            Names::new(
                 "algebraic_sum",
                 "AlgebraicSum",
                 &["ASUM"],
@@ -134,23 +118,23 @@ impl Vocabulary for SNorm {
         ),
         (
             SNorm::BoundedSum,
-            names("bounded_sum", "BoundedSum", &["BSUM"], &[], &[]),
+            Names::new("bounded_sum", "BoundedSum", &["BSUM"], &[], &[]),
         ),
         (
             SNorm::DrasticSum,
-            names("drastic_sum", "DrasticSum", &["DSUM"], &["DMAX"], &[]),
+            Names::new("drastic_sum", "DrasticSum", &["DSUM"], &["DMAX"], &[]),
         ),
         (
             SNorm::EinsteinSum,
-            names("einstein_sum", "EinsteinSum", &["ESUM"], &["EINSTEIN"], &[]),
+            Names::new("einstein_sum", "EinsteinSum", &["ESUM"], &["EINSTEIN"], &[]),
         ),
         (
             SNorm::HamacherSum,
-            names("hamacher_sum", "HamacherSum", &["HSUM"], &[], &[]),
+            Names::new("hamacher_sum", "HamacherSum", &["HSUM"], &[], &[]),
         ),
         (
             SNorm::NilpotentMaximum,
-            names(
+            Names::new(
                 "nilpotent_maximum",
                 "NilpotentMaximum",
                 &["NMAX"],
@@ -160,14 +144,14 @@ impl Vocabulary for SNorm {
         ),
         (
             SNorm::NormalizedSum,
-            names("normalized_sum", "NormalizedSum", &["NSUM"], &[], &[]),
+            Names::new("normalized_sum", "NormalizedSum", &["NSUM"], &[], &[]),
         ),
         // fuzzylite has no FCL abbreviation (its importer takes the class
         // name); jFuzzyLogic's `SUM` adds without bound; MATLAB's `sum`
         // aggregation is not bounded by 1 either.
         (
             SNorm::UnboundedSum,
-            names("unbounded_sum", "UnboundedSum", &[], &["SUM"], &["sum"]),
+            Names::new("unbounded_sum", "UnboundedSum", &[], &["SUM"], &["sum"]),
         ),
     ];
 }

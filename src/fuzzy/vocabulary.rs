@@ -21,6 +21,23 @@ pub struct Names {
 }
 
 impl Names {
+    /// Every name of one value.
+    pub const fn new(
+        bbfm: &'static str,
+        fuzzylite: &'static str,
+        fcl: &'static [&'static str],
+        fcl_read: &'static [&'static str],
+        matlab: &'static [&'static str],
+    ) -> Names {
+        Names {
+            bbfm,
+            fuzzylite,
+            fcl,
+            fcl_read,
+            matlab,
+        }
+    }
+
     /// A word of the language alone: no other tool names this value (its
     /// foreign names are empty, and no foreign name finds it).
     pub const fn only(bbfm: &'static str) -> Names {
