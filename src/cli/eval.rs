@@ -140,6 +140,18 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
 }
 
 /// A readable account of a traced decision.
+/// Two values for text output, with every digit it takes to show that they
+/// differ when they do: a strength of 0.2999999999999999 is below a
+/// threshold of 0.3, and printing both as `0.3` would hide why.
+fn told_apart(a: f64, b: f64) -> (String, String) {
+    let (short_a, short_b) = (format_value(a), format_value(b));
+    if short_a == short_b && a != b {
+        (format!("{a}"), format!("{b}"))
+    } else {
+        (short_a, short_b)
+    }
+}
+
 fn describe(trace: &Trace) -> String {
     let mut out = String::from("inputs:\n");
     for input in &trace.inputs {
@@ -159,12 +171,11 @@ fn describe(trace: &Trace) -> String {
         } else {
             "inactive"
         };
+        let (strongest, threshold) = told_apart(behaviour.strongest, behaviour.threshold);
         let _ = writeln!(
             out,
-            "behaviour {}: {state} (strongest rule {}, threshold {})",
+            "behaviour {}: {state} (strongest rule {strongest}, threshold {threshold})",
             behaviour.name,
-            format_value(behaviour.strongest),
-            format_value(behaviour.threshold)
         );
         let firing: Vec<String> = behaviour
             .rules
@@ -341,4 +352,23 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
     }
     out!("{text}");
     OK
+}
+
+#[cfg(test)]
+mod tests {
+    use super::told_apart;
+
+    #[test]
+    fn values_that_round_alike_but_differ_show_every_digit() {
+        let just_below = 0.1 + 0.2 - 0.0000000000000001;
+        assert_ne!(just_below, 0.3);
+        let (a, b) = told_apart(just_below, 0.3);
+        assert_ne!(a, b);
+        assert_eq!(b, "0.3");
+        assert_eq!(
+            told_apart(0.25, 0.3),
+            ("0.25".to_string(), "0.3".to_string())
+        );
+        assert_eq!(told_apart(0.3, 0.3), ("0.3".to_string(), "0.3".to_string()));
+    }
 }
