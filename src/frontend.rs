@@ -6,9 +6,9 @@
 
 use crate::check::check;
 use crate::compile::{Tables, compile};
-use crate::diagnostic::{self, Diagnostic};
+use crate::diagnostic::{self, Diagnostic, Problem, Severity};
 use crate::ir::{Controller, lower};
-use crate::source::SourceFile;
+use crate::source::{SourceFile, Span};
 use crate::syntax::parse;
 
 /// What the front end made of a file.
@@ -87,6 +87,15 @@ pub fn analyse_as(source: &SourceFile, format: Format) -> Analysis {
         Format::Fcl => crate::interchange::fcl::import(&source.text),
     };
     diagnostics.extend(check(&controller));
+    // A file that is fine but decides nothing: a warning here (after errors,
+    // which explain it, nothing), an error where a controller is run.
+    if !diagnostic::has_errors(&diagnostics)
+        && let Some(missing) = crate::check::not_a_controller(&controller)
+    {
+        let mut warning = Problem::NotAController { missing }.at(Span::new(0, 0));
+        warning.severity = Severity::Warning;
+        diagnostics.push(warning);
+    }
     diagnostic::sort(&mut diagnostics);
     // A file of 100,000 broken lines needs no 100,000 messages.
     if diagnostics.len() > MAX_DIAGNOSTICS {

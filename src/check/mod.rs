@@ -11,8 +11,21 @@ use crate::membership::Shape;
 mod weighted;
 
 /// Every value problem of the controller.
+/// What a file lacks to be a controller: an output, or a behaviour with a
+/// rule; `None` for a controller.
+pub fn not_a_controller(controller: &Controller) -> Option<&'static str> {
+    if controller.outputs.is_empty() {
+        Some("no output")
+    } else if controller.behaviours.iter().all(|b| b.rules.is_empty()) {
+        Some("no behaviour with a rule")
+    } else {
+        None
+    }
+}
+
 pub fn check(controller: &Controller) -> Vec<Diagnostic> {
     let mut diagnostics = Vec::new();
+
     for variable in &controller.inputs {
         check_variable(variable, false, &mut diagnostics);
     }
@@ -245,6 +258,15 @@ mod tests {
         let (controller, names) = crate::ir::lower(&file);
         assert!(names.is_empty(), "{names:#?}");
         check(&controller).iter().map(|d| d.code).collect()
+    }
+
+    #[test]
+    fn a_file_without_output_or_rule_is_not_a_controller() {
+        let lowered = |text: &str| crate::ir::lower(&crate::syntax::parse(text).0).0;
+        let no_output = lowered("input x in [0, 1] { A = triangle(0, 0, 1) }");
+        assert_eq!(not_a_controller(&no_output), Some("no output"));
+        let no_rule = lowered("output u in [0, 1] step 0.5 { S = triangle(0, 0, 1) }");
+        assert_eq!(not_a_controller(&no_rule), Some("no behaviour with a rule"));
     }
 
     #[test]

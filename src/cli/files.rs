@@ -66,7 +66,15 @@ pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
 pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
     let source = read_source(path)?;
     match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
-        Ok((controller, tables)) => Ok((source, controller, tables)),
+        // `check` only warns; a command that runs the controller refuses it.
+        Ok((controller, tables)) => match crate::check::not_a_controller(&controller) {
+            Some(missing) => {
+                let error = Problem::NotAController { missing }.at(Span::new(0, 0));
+                report(&source, &[error]);
+                Err(INPUT_ERRORS)
+            }
+            None => Ok((source, controller, tables)),
+        },
         Err(diagnostics) => {
             report(&source, &diagnostics);
             Err(INPUT_ERRORS)

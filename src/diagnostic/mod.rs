@@ -58,6 +58,11 @@ pub enum Problem {
         found: String,
     },
     NotUtf8,
+    /// A file with no output, or no behaviour with a rule: nothing to
+    /// decide (a warning for `check`, an error where a controller is run).
+    NotAController {
+        missing: &'static str,
+    },
     TooDeep {
         limit: usize,
     },
@@ -408,6 +413,7 @@ impl Problem {
         match self {
             Syntax { .. } => "E0001",
             NotUtf8 => "E0002",
+            NotAController { .. } => "E0142",
             TooDeep { .. } => "E0003",
             TooManyHedges { .. } => "E0004",
             Duplicate { .. } => "E0101",
@@ -511,6 +517,11 @@ impl Problem {
                 Some(format!(
                     "each hedge nests the condition one level deeper: keep at most {limit}"
                 )),
+            ),
+            NotAController { missing } => (
+                format!("the file is not a controller: it has {missing}"),
+                "nothing here decides a command".into(),
+                Some("a controller needs at least one output and one behaviour with a rule; `bbfm eval`, `sim` and `export` refuse this file".into()),
             ),
             TooDeep { limit } => (
                 format!("brackets or `not`s nested more than {limit} deep"),

@@ -122,3 +122,21 @@ fn bad_fll_files_are_located_errors() {
         assert!(codes.contains(&code.to_string()), "{case}: {codes:?}");
     }
 }
+
+#[test]
+fn a_file_that_decides_nothing_is_refused_where_a_controller_runs() {
+    let dir = folder("not-a-controller");
+    std::fs::write(dir.join("empty.bbfm"), "").expect("write");
+    let check = Command::new(env!("CARGO_BIN_EXE_bbfm"))
+        .args(["check", "empty.bbfm"])
+        .current_dir(&dir)
+        .output()
+        .expect("runs");
+    assert_eq!(check.status.code(), Some(0), "check only warns");
+    assert!(String::from_utf8_lossy(&check.stderr).contains("warning[E0142]"));
+    assert_eq!(codes_in(&dir, &["eval", "empty.bbfm"]), ["E0142"]);
+    assert_eq!(
+        codes_in(&dir, &["export", "empty.bbfm", "--to", "c"]),
+        ["E0142"]
+    );
+}

@@ -201,4 +201,10 @@ pub const CODES: &[Code] = &[
         summary: "a parameter used inside a parameter's declaration",
         doc: "A `param`'s value and range are plain numbers, so tuning has a fixed box to search.\n\nExample: `param b = a in [0, 1]`: write the number.",
     },
+    Code {
+        code: "E0142",
+        name: "not-a-controller",
+        summary: "a file with no output, or no behaviour with a rule",
+        doc: "Such a file decides nothing. `bbfm check` warns; `bbfm eval`, `sim`, `export` and the other commands that run a controller refuse it with this error. Declare an output and a behaviour with at least one rule (an imported engine needs a rule block with a rule).\n\nExample: an empty file, or a file of `input` and `terms` declarations only.",
+    },
 ];
