@@ -31,7 +31,12 @@ pub fn engines(what: &str) -> Option<(PathBuf, Vec<PathBuf>)> {
             std::env::var("BBFM_REQUIRE_CONFORMANCE").as_deref() != Ok("1"),
             "BBFM_REQUIRE_CONFORMANCE=1 but pyfuzzylite is not installed (pip install pyfuzzylite==8.0.6)"
         );
-        eprintln!(
+        // Straight to the process's stderr, not `eprintln!`: the test
+        // harness captures the macros' output of a passing test, and a skip
+        // must reach the person running `cargo test`.
+        use std::io::Write as _;
+        let _ = writeln!(
+            std::io::stderr(),
             "\n*** SKIPPED: {what}: pyfuzzylite is not installed ***\n*** pip install pyfuzzylite==8.0.6 to run it ***\n"
         );
         return None;
