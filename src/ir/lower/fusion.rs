@@ -104,12 +104,12 @@ impl Lowering {
                     tolerance_span = value.span;
                 }
                 ast::FusionStatement::Tiebreak { output, rule, span } => {
-                    let Some(index) = self.named_output(outputs, output) else {
+                    let seen = &mut tiebreak_seen;
+                    let Some(index) =
+                        self.first_output_setting(outputs, output, seen, "tiebreak", *span)
+                    else {
                         continue;
                     };
-                    if !self.first_setting(&mut tiebreak_seen[index], "tiebreak", *span) {
-                        continue;
-                    }
                     let unknown = || Problem::UnknownTiebreak {
                         name: rule.text.clone(),
                     };
@@ -208,12 +208,12 @@ impl Lowering {
                     method,
                     span,
                 } => {
-                    let Some(index) = self.named_output(outputs, output) else {
+                    let seen = &mut defuzzify_seen;
+                    let Some(index) =
+                        self.first_output_setting(outputs, output, seen, "defuzzify", *span)
+                    else {
                         continue;
                     };
-                    if !self.first_setting(&mut defuzzify_seen[index], "defuzzify", *span) {
-                        continue;
-                    }
                     // The blend's defuzzifiers sample a set: not the weighted ones.
                     let unknown = || Problem::UnknownDefuzzifier {
                         name: method.text.clone(),

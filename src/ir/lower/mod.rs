@@ -165,6 +165,21 @@ impl Lowering {
         found
     }
 
+    /// The output a per-output fusion setting names, if it is known and the
+    /// setting is its first of this kind (else reported, `None`).
+    fn first_output_setting(
+        &mut self,
+        outputs: &[Variable],
+        output: &ast::Name,
+        seen: &mut [bool],
+        setting: &'static str,
+        span: Span,
+    ) -> Option<usize> {
+        let index = self.named_output(outputs, output)?;
+        self.first_setting(&mut seen[index], setting, span)
+            .then_some(index)
+    }
+
     /// The index of the output a fusion statement names, or `None` after
     /// reporting it as unknown (unless its declaration already failed).
     fn named_output(&mut self, outputs: &[Variable], output: &ast::Name) -> Option<usize> {
