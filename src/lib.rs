@@ -13,6 +13,7 @@ pub mod compile;
 pub mod diagnostic;
 pub mod engine;
 pub mod export;
+pub mod format;
 pub mod frontend;
 pub mod fuzzy;
 pub mod interchange;

@@ -52,6 +52,7 @@ mod errors;
 mod eval;
 mod export;
 mod files;
+mod fmt;
 mod import;
 mod lint;
 mod sim;
@@ -99,6 +100,8 @@ enum Command {
     Sim(sim::SimArgs),
     /// Run several controllers on the scenarios and compare with the paper's numbers.
     Compare(compare::CompareArgs),
+    /// Rewrite rule files in the canonical layout (--check: only say which would change, with a diff).
+    Fmt(fmt::FmtArgs),
     /// Print the IR of a rule file as JSON.
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
@@ -136,6 +139,7 @@ pub fn main() -> ExitCode {
         Some(Command::Explain { code }) => lint::explain(&code),
         Some(Command::Sim(args)) => sim::run_cli(&args),
         Some(Command::Compare(args)) => compare::run(&args),
+        Some(Command::Fmt(args)) => fmt::run(&args),
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
         Some(Command::Export(args)) => export::run(&args),

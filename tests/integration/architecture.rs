@@ -21,6 +21,7 @@ const MAY_IMPORT: &[(&str, &[&str])] = &[
     ("suggest", &[]),
     ("rng", &[]),
     ("membership", &[]),
+    ("format", &[]),
     ("fuzzy", &["membership"]),
     ("diagnostic", &["source", "suggest", "membership", "fuzzy"]),
     ("render", &["source", "diagnostic"]),
