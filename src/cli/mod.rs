@@ -55,6 +55,7 @@ mod files;
 mod fmt;
 mod import;
 mod lint;
+mod lsp;
 mod sim;
 mod table_input;
 mod tune;
@@ -102,6 +103,10 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Rewrite rule files in the canonical layout (--check: only say which would change, with a diff).
     Fmt(fmt::FmtArgs),
+    /// Serve rule files to an editor: a language server (LSP) over stdio.
+    Lsp,
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to stdout.
+    Completions { shell: clap_complete::Shell },
     /// Print the IR of a rule file as JSON.
     Ir { file: PathBuf },
     /// Print the compiled lookup tables of a rule file as JSON.
@@ -140,6 +145,15 @@ pub fn main() -> ExitCode {
         Some(Command::Sim(args)) => sim::run_cli(&args),
         Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Fmt(args)) => fmt::run(&args),
+        Some(Command::Lsp) => lsp::run(),
+        Some(Command::Completions { shell }) => {
+            use clap::CommandFactory as _;
+            // Into a buffer, then printed: a closed pipe must not panic.
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "bbfm", &mut script);
+            out!("{}", String::from_utf8_lossy(&script));
+            OK
+        }
         Some(Command::Ir { file }) => dump::ir(&file),
         Some(Command::Tables { file }) => dump::tables(&file),
         Some(Command::Export(args)) => export::run(&args),
