@@ -103,6 +103,8 @@ pub(crate) mod situation {
                 sonar: &self.sonar,
                 robot: &self.robot,
                 control_period_s: 0.1,
+                pose: Default::default(),
+                goal: Default::default(),
             }
         }
     }

@@ -47,6 +47,7 @@ mod check;
 mod compare;
 mod controllers;
 mod default_job;
+mod drive;
 mod dump;
 mod errors;
 mod eval;
@@ -103,6 +104,10 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Rewrite rule files in the canonical layout (--check: only say which would change, with a diff).
     Fmt(fmt::FmtArgs),
+    /// Drive a robot with a rule file over the plain UDP protocol (README "Driving a robot").
+    Drive(drive::DriveArgs),
+    /// Re-evaluate a drive log with another rule file and say where its decisions differ.
+    Replay(drive::replay::ReplayArgs),
     /// Serve rule files to an editor: a language server (LSP) over stdio.
     Lsp,
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to stdout.
@@ -146,6 +151,8 @@ pub fn main() -> ExitCode {
         Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Fmt(args)) => fmt::run(&args),
         Some(Command::Lsp) => lsp::run(),
+        Some(Command::Drive(args)) => drive::run(&args),
+        Some(Command::Replay(args)) => drive::replay::run(&args),
         Some(Command::Completions { shell }) => {
             use clap::CommandFactory as _;
             // Into a buffer, then printed: a closed pipe must not panic.

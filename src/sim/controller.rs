@@ -2,7 +2,8 @@
 //! command. The fuzzy controller of a rule file is one; the baselines of the
 //! comparison are others. All see exactly the same signals.
 
-use super::robot::RobotParams;
+use super::geometry::Point;
+use super::robot::{Pose, RobotParams};
 use super::sonar::{Readings, SonarParams};
 use crate::engine::Engine;
 
@@ -22,6 +23,10 @@ pub struct Sensed<'a> {
     pub sonar: &'a SonarParams,
     pub robot: &'a RobotParams,
     pub control_period_s: f64,
+    /// Where the robot believes it is (encoders) and the target, from which
+    /// alpha and rho are computed: what a robot reports to a remote driver.
+    pub pose: Pose,
+    pub goal: Point,
 }
 
 /// Signals that carry memory of the run, so that a rule file can detect a
@@ -235,6 +240,18 @@ impl FuzzyController {
             omega,
             engine,
         })
+    }
+}
+
+impl FuzzyController {
+    /// The input values of the last decision, by name (for drive logs).
+    pub fn last_inputs(&self) -> impl Iterator<Item = (&str, f64)> {
+        self.engine
+            .tables()
+            .inputs
+            .iter()
+            .map(|i| i.name.as_str())
+            .zip(self.values.iter().copied())
     }
 }
 

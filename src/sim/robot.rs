@@ -45,7 +45,7 @@ impl Default for RobotParams {
 }
 
 /// Position and heading.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Pose {
     pub position: Point,
     pub theta: f64,

@@ -132,6 +132,8 @@ pub fn run_recording(
             sonar: &scenario.sonar,
             robot: &robot,
             control_period_s: dt,
+            pose: believed,
+            goal: scenario.goal,
         });
         for (k, count) in narrowed.iter_mut().enumerate().take(64) {
             if decision.narrowed & (1 << k) != 0 {

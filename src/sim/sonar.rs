@@ -148,6 +148,13 @@ impl SonarParams {
                 self.noisy(clean, noise, rng)
             })
             .collect();
+        self.readings_of(sensors)
+    }
+
+    /// The readings of single sensors (`sensors[k]` is sensor k + 1), with
+    /// the groups (eq. 4) made from them: also what a real robot's report is
+    /// turned into.
+    pub fn readings_of(&self, sensors: Vec<f64>) -> Readings {
         let group = |members: &[usize]| {
             members
                 .iter()

@@ -111,6 +111,8 @@ fn moasm_never_drives_into_a_seen_obstacle_within_one_period() {
             sonar: &sonar,
             robot: &robot,
             control_period_s: period,
+            pose: Default::default(),
+            goal: Default::default(),
         };
         let c = moasm.decide(&sensed);
         let points = seen(&readings, &sonar, robot.body_radius_m);

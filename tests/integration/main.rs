@@ -8,6 +8,7 @@ mod common;
 mod compare;
 mod conformance;
 mod defuzzifiers;
+mod drive;
 mod editor;
 mod error_codes;
 mod export_c;

@@ -279,6 +279,8 @@ fn decide_in_turn(rules: &str, fronts: &[f64]) -> Vec<f64> {
                 sonar: &sonar,
                 robot: &robot,
                 control_period_s: 0.1,
+                pose: Default::default(),
+                goal: Default::default(),
             };
             controller.decide(&sensed).u
         })

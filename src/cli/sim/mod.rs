@@ -46,6 +46,12 @@ pub struct SimArgs {
     /// Re-read the rule file and the scenarios whenever they change and run again (Ctrl-C stops).
     #[arg(long)]
     pub watch: bool,
+    /// Be the robot instead: report to a `bbfm drive` at --udp each period and carry out its commands
+    #[arg(long, requires = "udp")]
+    pub serve: bool,
+    /// The driver's address for --serve, e.g. 127.0.0.1:9870
+    #[arg(long, value_name = "ADDR")]
+    pub udp: Option<String>,
 }
 
 /// Reads a scenario file and the maps it names; reports errors and returns the exit code.
@@ -132,6 +138,9 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     if args.watch {
         return watch::run(args);
     }
+    if let (true, Some(driver)) = (args.serve, &args.udp) {
+        return serve(args, driver);
+    }
     let controller = match load_controller(&args.controller) {
         Ok(loaded) => loaded,
         Err(code) => return code,
@@ -143,6 +152,40 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     simulate_and_print(args, &scenarios, &controller)
 }
 
+/// `--serve`: every run in turn, driven by the `bbfm drive` at `driver`.
+fn serve(args: &SimArgs, driver: &str) -> u8 {
+    let scenarios = match load_scenarios(&args.scenarios) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    let mut remote = match super::drive::robot::RemoteDriver::connect(driver) {
+        Ok(remote) => remote,
+        Err(error) => {
+            fail!("cannot reach the driver at {driver}: {error}");
+            return USAGE;
+        }
+    };
+    let results: Vec<Vec<(u64, Run)>> = scenarios
+        .iter()
+        .map(|scenario| {
+            let base = args.seed.unwrap_or(scenario.seed);
+            (0..args.runs.unwrap_or(scenario.runs) as u64)
+                .map(|k| {
+                    let seed = base.wrapping_add(k);
+                    (seed, run_recording(scenario, &mut remote, seed, true))
+                })
+                .collect()
+        })
+        .collect();
+    if remote.missed > 0 {
+        errln!(
+            "{} period(s) without a command from the driver: the robot stopped in them",
+            remote.missed
+        );
+    }
+    print_results(args, &scenarios, &results)
+}
+
 /// Runs, writes `--out`, prints the table or the JSON; returns the exit code.
 fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     args: &SimArgs,
@@ -150,6 +193,11 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     controller: &C,
 ) -> u8 {
     let results = run_all(scenarios, controller, args.runs, args.seed, args.trace);
+    print_results(args, scenarios, &results)
+}
+
+fn print_results(args: &SimArgs, scenarios: &[Scenario], results: &[Vec<(u64, Run)>]) -> u8 {
+    let results = results.to_vec();
     let summaries = summaries(scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)
