@@ -328,6 +328,15 @@ pub enum Problem {
         construct: String,
         difference: String,
     },
+    /// Something MATLAB or fuzzylite reads without complaint though it is
+    /// irregular (a padded parameter vector, a `NumRules` that disagrees, a
+    /// membership function name given twice), read as that tool reads it (a
+    /// warning). `tool` completes "read as ...": `MATLAB's readfis does`.
+    FisIrregular {
+        construct: String,
+        tool: String,
+        reading: String,
+    },
     /// An FCL construct bbfm cannot import (yet), named as the file writes it.
     FclUnsupported {
         construct: String,
@@ -479,6 +488,7 @@ impl Problem {
             FisMissing { .. } => "E0515",
             FisDuplicate { .. } => "E0516",
             FisDiffers { .. } => "E0517",
+            FisIrregular { .. } => "E0518",
             FclUnsupported { .. } => "E0531",
             FclSyntax { .. } => "E0532",
             FclUnknownName { .. } => "E0533",
@@ -1016,6 +1026,15 @@ impl Problem {
                 format!("bbfm evaluates {construct} differently from MATLAB"),
                 "not MATLAB's numbers".into(),
                 Some(difference.clone()),
+            ),
+            FisIrregular {
+                construct,
+                tool,
+                reading,
+            } => (
+                format!("{construct}: bbfm reads it as {tool}"),
+                format!("read as {tool}"),
+                Some(reading.clone()),
             ),
             FclUnsupported { construct } => (
                 format!("bbfm cannot import {construct} yet"),

@@ -70,6 +70,12 @@ pub const CODES: &[Code] = &[
         doc: "bbfm reads the file, but a method (e.g. MATLAB's bisector) can give a different value; the message says how (a warning).\n\nExample: `DefuzzMethod='bisector'`.",
     },
     Code {
+        code: "E0518",
+        name: "fis-irregular",
+        summary: "a FIS irregularity bbfm reads as MATLAB or fuzzylite does",
+        doc: "The file is irregular in a way its tool accepts, and bbfm reads it the same way (a warning): a parameter vector padded with zeros to the longest one (MATLAB's readfis takes the first n values; the warning appears only where a dropped value is not zero), a `NumRules` that disagrees with the rules listed (MATLAB reads every rule line), or a membership function name given twice (the rules name MFs by number, so each means the one it numbers). Fix the file to silence it.\n\nExample: `MF1='low':'trimf',[0 1 2 5]`: MATLAB reads `[0 1 2]`, and the 5 is dropped.",
+    },
+    Code {
         code: "E0531",
         name: "fcl-unsupported",
         summary: "an FCL construct bbfm does not import",

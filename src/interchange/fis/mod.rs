@@ -33,7 +33,7 @@ mod sugeno;
 mod text;
 mod variable;
 
-use crate::diagnostic::{Diagnostic, Problem};
+use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::interchange::build;
 use crate::ir::{Controller, Operators, Variable};
 use crate::source::Span;
@@ -267,8 +267,8 @@ impl<'a> Importer<'a> {
                 self.outputs.len(),
                 "`[Output]` sections",
             ),
-            (self.system.num_rules, self.rules.len(), "rules"),
         ];
+        self.rule_count();
         let variables = self.inputs.iter().chain(&self.outputs);
         let mfs = variables.map(|d| {
             let what = "membership functions";
@@ -291,6 +291,34 @@ impl<'a> Importer<'a> {
             }
         }
         self.diagnostics.extend(errors);
+    }
+
+    /// MATLAB's readfis reads every line of `[Rules]`, whatever `NumRules`
+    /// says (fuzzylite ignores it too); a count that disagrees is a warning.
+    fn rule_count(&mut self) {
+        let Some(value) = self.system.num_rules else {
+            return;
+        };
+        let listed = self.rules.len();
+        match count(value) {
+            Ok(declared) if declared != listed => {
+                let mut warning = Problem::FisIrregular {
+                    construct: format!(
+                        "`NumRules={declared}`, but `[Rules]` lists {listed} rule{}",
+                        if listed == 1 { "" } else { "s" }
+                    ),
+                    tool: "MATLAB's readfis does".into(),
+                    reading: format!(
+                        "readfis reads every rule line and ignores NumRules: bbfm reads the {listed} listed; write `NumRules={listed}`"
+                    ),
+                }
+                .at(value.span);
+                warning.severity = Severity::Warning;
+                self.diagnostics.push(warning);
+            }
+            Ok(_) => {}
+            Err(e) => self.diagnostics.push(e),
+        }
     }
 
     /// The rule base's operators; a method left out is MATLAB's default.

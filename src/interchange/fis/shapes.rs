@@ -61,6 +61,22 @@ pub fn shape(kind: &str, p: &[f64]) -> Result<Shape, MfError> {
     Shape::from_call(row.bbfm, &foreign.to_bbfm(p)).map_err(|_| MfError::Unknown)
 }
 
+/// How many parameters MATLAB's function `kind` takes; `None` for the
+/// functions of any length (`linear`, whose length the inputs give, and
+/// fuzzylite's `discretemf`) and for names that are no function.
+pub fn arity(kind: &str) -> Option<usize> {
+    match kind {
+        "linear" => None,
+        "linsmf" | "linzmf" => Some(2),
+        _ => {
+            let row = matlab_row(kind)?;
+            row.matlab
+                .filter(|foreign| !foreign.order.is_empty())
+                .map(|_| row.parameters.len())
+        }
+    }
+}
+
 /// For each of the `count` parameters of the shape (in `Shape::parameters`
 /// order), its position in MATLAB's parameter list, so each keeps the place
 /// it was written.
@@ -232,6 +248,18 @@ mod tests {
             let reordered: Vec<f64> = order.iter().map(|&i| p[i]).collect();
             assert_eq!(reordered, parameters, "{kind}");
         }
+    }
+
+    #[test]
+    fn arities_are_matlabs() {
+        assert_eq!(arity("trimf"), Some(3));
+        assert_eq!(arity("gbellmf"), Some(3));
+        assert_eq!(arity("zmf"), Some(2));
+        assert_eq!(arity("linzmf"), Some(2));
+        assert_eq!(arity("pimf"), Some(4));
+        assert_eq!(arity("constant"), Some(1));
+        assert_eq!(arity("linear"), None);
+        assert_eq!(arity("mymf"), None);
     }
 
     #[test]

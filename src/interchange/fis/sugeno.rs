@@ -3,9 +3,12 @@
 //! output only `constant` and `linear` (sugfis). The kind is known only once
 //! every section is read, so `finish` asks here.
 
+use super::variable::padding_warning;
 use super::{Declared, Importer, Kind, unsupported};
 use crate::diagnostic::Problem;
+use crate::ir::Term;
 use crate::membership::Shape;
+use crate::source::Span;
 
 impl<'a> Importer<'a> {
     /// Refuses each term out of place. A refused term becomes `Constant 0`,
@@ -22,6 +25,10 @@ impl<'a> Importer<'a> {
         for (term, written) in variable.terms.iter_mut().zip(&declared.kinds) {
             let refusal = match (&term.shape, output, kind) {
                 (Shape::Linear { coefficients, .. }, true, Kind::Sugeno) => {
+                    if coefficients.len() > inputs {
+                        self.unpad_linear(term, inputs);
+                        continue;
+                    }
                     if coefficients.len() == inputs {
                         continue;
                     }
@@ -56,5 +63,32 @@ impl<'a> Importer<'a> {
             self.diagnostics.push(unsupported(refusal, written.span));
             term.shape = Shape::Constant { value: 0.0 };
         }
+    }
+
+    /// A `linear` longer than one coefficient per input and the constant:
+    /// zeros padded to the file's longest vector, read as readfis does.
+    fn unpad_linear(&mut self, term: &mut Term, inputs: usize) {
+        let Shape::Linear {
+            coefficients,
+            constant,
+        } = &term.shape
+        else {
+            return;
+        };
+        let mut values = coefficients.clone();
+        values.push(*constant);
+        let dropped: Vec<(f64, Span)> = values
+            .split_off(inputs + 1)
+            .into_iter()
+            .zip(term.param_spans.iter().skip(inputs + 1).copied())
+            .collect();
+        self.diagnostics
+            .extend(padding_warning("linear", inputs + 1, &dropped));
+        term.param_spans.truncate(inputs + 1);
+        let constant = values.pop().unwrap_or_default();
+        term.shape = Shape::Linear {
+            coefficients: values,
+            constant,
+        };
     }
 }

@@ -184,7 +184,11 @@ fn counts_and_indices_are_checked() {
     assert_eq!(
         messages(&text),
         vec![
-            ("E0513", "expected 3 rules, found 2".into()),
+            (
+                "E0518",
+                "`NumRules=3`, but `[Rules]` lists 2 rules: bbfm reads it as MATLAB's readfis does"
+                    .into()
+            ),
             ("E0513", "expected 3 membership functions, found 2".into()),
             (
                 "E0514",
@@ -206,8 +210,9 @@ fn missing_and_repeated_pieces_are_errors() {
         vec![
             ("E0516", "the key `Range` is given twice".into()),
             (
-                "E0516",
-                "the membership function name `low` is given twice".into()
+                "E0518",
+                "the membership function name `low` of `power` is given twice: bbfm reads it as MATLAB and fuzzylite do"
+                    .into()
             ),
             ("E0515", "`[System]` has no `Type`".into()),
             ("E0515", "`[Input1]` has no `Name`".into()),
@@ -256,5 +261,46 @@ fn garbage_never_panics() {
         "[Output1]\nRange=[1 1]\n[Output1]\nRange=[2 -2]",
     ] {
         let _ = import(text);
+    }
+}
+
+/// An older MATLAB's padded vectors read to the same terms as the unpadded
+/// ones, without a word where the padding is zeros.
+#[test]
+fn zero_padded_vectors_read_as_the_unpadded_ones() {
+    let padded = DIMMER
+        .replace("[0 0.25 0.5]", "[0 0.25 0.5 0]")
+        .replace("[0.2 0.5]", "[0.2 0.5 0 0]");
+    let (plain, plain_diagnostics) = import(DIMMER);
+    let (read, diagnostics) = import(&padded);
+    assert!(
+        plain_diagnostics.is_empty() && diagnostics.is_empty(),
+        "{diagnostics:?}"
+    );
+    let shapes = |c: &Controller| -> Vec<Shape> {
+        c.inputs
+            .iter()
+            .chain(&c.outputs)
+            .flat_map(|v| v.terms.iter().map(|t| t.shape.clone()))
+            .collect()
+    };
+    assert_eq!(shapes(&read), shapes(&plain));
+    // A non-zero padded value is dropped too, with a warning at it.
+    let (read, diagnostics) = import(&DIMMER.replace("[0.2 1.5]", "[0.2 1.5 9]"));
+    assert_eq!(shapes(&read), shapes(&plain));
+    assert_eq!(diagnostics.len(), 1, "{diagnostics:?}");
+    assert_eq!(diagnostics[0].code, "E0518");
+    assert_eq!(diagnostics[0].severity, Severity::Warning);
+}
+
+/// MATLAB reads every rule line whatever `NumRules` says; bbfm too, and warns.
+#[test]
+fn num_rules_that_disagrees_is_a_warning_and_every_rule_is_read() {
+    for declared in ["NumRules=1", "NumRules=5"] {
+        let (read, diagnostics) = import(&DIMMER.replace("NumRules=2", declared));
+        assert_eq!(read.behaviours[0].rules.len(), 2);
+        let codes: Vec<(&str, Severity)> =
+            diagnostics.iter().map(|d| (d.code, d.severity)).collect();
+        assert_eq!(codes, vec![("E0518", Severity::Warning)], "{declared}");
     }
 }

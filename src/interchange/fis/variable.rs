@@ -3,7 +3,7 @@
 use super::shapes::{self, MfError};
 use super::text::{self, Piece, Section};
 use super::{Declared, Importer, duplicate, unsupported};
-use crate::diagnostic::{Diagnostic, Problem};
+use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::ir::{Term, Variable};
 use crate::membership::Shape;
 use crate::source::Span;
@@ -93,8 +93,11 @@ impl<'a> Importer<'a> {
                 let (term, kind) = self.term(value);
                 declared.kinds.push(kind);
                 if name_clash(&term, &variable.terms) {
-                    let what = format!("the membership function name `{}`", term.name);
-                    self.diagnostics.push(duplicate(what, term.span));
+                    self.diagnostics.push(repeated_name(
+                        &term,
+                        &variable.name,
+                        variable.terms.len() + 1,
+                    ));
                 }
                 variable.terms.push(term);
             }
@@ -123,6 +126,16 @@ impl<'a> Importer<'a> {
                 return (stand_in("", value.span), value);
             }
         };
+        let mut parameters = parameters;
+        if let Some(arity) = shapes::arity(kind.text).filter(|&n| parameters.len() > n) {
+            let dropped: Vec<(f64, Span)> = parameters
+                .split_off(arity)
+                .iter()
+                .map(|p| (p.0, p.1.span))
+                .collect();
+            self.diagnostics
+                .extend(padding_warning(kind.text, arity, &dropped));
+        }
         let values: Vec<f64> = parameters.iter().map(|p| p.0).collect();
         let construct = match shapes::shape(kind.text, &values) {
             Ok(shape) => {
@@ -165,6 +178,35 @@ impl<'a> Importer<'a> {
     }
 }
 
+/// Older MATLAB versions pad every parameter vector with zeros to the
+/// longest of the file (`'trimf',[a b c 0]`); readfis takes the first
+/// `arity` values, and so does bbfm. The warning for the `dropped` values
+/// (each with its place), if one is not zero: then the file meant something else.
+pub(super) fn padding_warning(
+    kind: &str,
+    arity: usize,
+    dropped: &[(f64, Span)],
+) -> Option<Diagnostic> {
+    let nonzero: Vec<&(f64, Span)> = dropped.iter().filter(|p| p.0 != 0.0).collect();
+    let (first, last) = (nonzero.first()?, nonzero.last()?);
+    let values: Vec<String> = nonzero.iter().map(|p| p.0.to_string()).collect();
+    let mut warning = Problem::FisIrregular {
+        construct: format!(
+            "`{kind}` takes {arity} parameters, and the value{} {} past them {} not zero",
+            if values.len() == 1 { "" } else { "s" },
+            values.join(" "),
+            if values.len() == 1 { "is" } else { "are" },
+        ),
+        tool: "MATLAB's readfis does".into(),
+        reading: format!(
+            "readfis takes the first {arity} values and drops the rest (older MATLAB versions pad every vector with zeros); write only the {arity} values `{kind}` takes"
+        ),
+    }
+    .at(Span::new(first.1.start, last.1.end));
+    warning.severity = Severity::Warning;
+    Some(warning)
+}
+
 /// `'name':'kind',[params]`: the name, the kind, each parameter and the list.
 type Parts<'a> = (Piece<'a>, Piece<'a>, Vec<(f64, Piece<'a>)>, Piece<'a>);
 
@@ -201,6 +243,25 @@ fn up_to(piece: Piece, separator: char) -> Result<(Piece, Piece), Diagnostic> {
         )),
         _ => Err(piece.expected(shape)),
     }
+}
+
+/// MATLAB and fuzzylite accept a membership function name twice: a rule
+/// names MFs by number, so each rule means the one it numbers (bbfm's rule
+/// text cannot say which, so `bbfm import` refuses such a file by name).
+fn repeated_name(term: &Term, variable: &str, number: usize) -> Diagnostic {
+    let mut warning = Problem::FisIrregular {
+        construct: format!(
+            "the membership function name `{}` of `{variable}` is given twice",
+            term.name
+        ),
+        tool: "MATLAB and fuzzylite do".into(),
+        reading: format!(
+            "FIS rules name membership functions by number: a rule's `{number}` means this one (MF{number}) whatever its name; rename one to write the engine as a rule file"
+        ),
+    }
+    .at(term.span);
+    warning.severity = Severity::Warning;
+    warning
 }
 
 /// Whether a term of `terms` has `term`'s name.
