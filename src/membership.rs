@@ -119,6 +119,10 @@ pub struct ShapeRow {
     /// it has none or where its function is not a reordering of the shape's
     /// parameters (its `cosine` and `dsigm`, which the FCL reader converts).
     pub jfuzzylogic: Option<Foreign>,
+    /// The function fuzzylite's FIS exporter writes for a fuzzylite term
+    /// MATLAB lacks (`rampmf`), in fuzzylite's parameter order; the terms
+    /// MATLAB has it writes by MATLAB's name and order (`matlab`).
+    pub fuzzylite_fis: Option<Foreign>,
 }
 
 /// A shape's name in another tool and the order it writes the parameters.
@@ -185,6 +189,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "gauss",
             order: &[0, 1],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "sigmoid",
@@ -201,6 +206,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "sigm",
             order: &[0, 1],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "triangle",
@@ -217,6 +223,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "trian",
             order: &[0, 1, 2],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "trapezoid",
@@ -233,6 +240,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "trape",
             order: &[0, 1, 2, 3],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "zshape",
@@ -246,6 +254,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "sshape",
@@ -259,6 +268,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "singleton",
@@ -266,6 +276,7 @@ pub const SHAPES: &[ShapeRow] = &[
         fuzzylite: None,
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "rectangle",
@@ -276,6 +287,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "rectmf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "gaussian_product",
@@ -292,6 +307,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "gauss2",
             order: &[0, 1, 2, 3],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "bell",
@@ -308,6 +324,7 @@ pub const SHAPES: &[ShapeRow] = &[
             name: "gbell",
             order: &[1, 2, 0],
         }),
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "sigmoid_difference",
@@ -321,6 +338,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[1, 0, 2, 3],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "sigmoid_product",
@@ -334,6 +352,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[1, 0, 2, 3],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "pishape",
@@ -347,6 +366,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0, 1, 2, 3],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "ramp",
@@ -357,6 +377,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "rampmf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "cosine",
@@ -367,6 +391,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "cosinemf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "concave",
@@ -377,6 +405,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "concavemf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "spike",
@@ -387,6 +419,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "spikemf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "binary",
@@ -397,6 +433,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "binarymf",
+            order: &[0, 1],
+        }),
     },
     ShapeRow {
         bbfm: "constant",
@@ -410,6 +450,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[0],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "discrete",
@@ -420,6 +461,10 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: Some(Foreign {
+            name: "discretemf",
+            order: &[],
+        }),
     },
     ShapeRow {
         bbfm: "semi_ellipse",
@@ -430,6 +475,7 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "arc",
@@ -440,6 +486,7 @@ pub const SHAPES: &[ShapeRow] = &[
         }),
         matlab: None,
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
     ShapeRow {
         bbfm: "linear",
@@ -453,6 +500,7 @@ pub const SHAPES: &[ShapeRow] = &[
             order: &[],
         }),
         jfuzzylogic: None,
+        fuzzylite_fis: None,
     },
 ];
 
@@ -481,6 +529,18 @@ pub fn matlab_row(name: &str) -> Option<&'static ShapeRow> {
     SHAPES
         .iter()
         .find(|row| row.matlab.is_some_and(|m| m.name == name))
+}
+
+/// The row of a FIS membership function `name`, MATLAB's or one of
+/// fuzzylite's extensions, and its name and order there.
+pub fn fis_row(name: &str) -> Option<(&'static ShapeRow, Foreign)> {
+    SHAPES.iter().find_map(|row| {
+        [row.matlab, row.fuzzylite_fis]
+            .into_iter()
+            .flatten()
+            .find(|f| f.name == name)
+            .map(|f| (row, f))
+    })
 }
 
 /// Whether parameter `index` of shape `name` may be infinite: binary's
@@ -1085,9 +1145,14 @@ mod tests {
     #[test]
     fn foreign_orders_are_permutations_that_read_back() {
         for row in SHAPES {
-            for foreign in [row.fuzzylite, row.matlab, row.jfuzzylogic]
-                .into_iter()
-                .flatten()
+            for foreign in [
+                row.fuzzylite,
+                row.matlab,
+                row.jfuzzylogic,
+                row.fuzzylite_fis,
+            ]
+            .into_iter()
+            .flatten()
             {
                 if foreign.order.is_empty() {
                     continue;

@@ -980,7 +980,7 @@ impl Problem {
                 format!("bbfm cannot import {construct} yet"),
                 "not supported".into(),
                 Some(
-                    "bbfm reads Mamdani and Sugeno FIS files with MATLAB's built-in membership functions and methods"
+                    "bbfm reads Mamdani, Sugeno, Tsukamoto and hybrid FIS files with MATLAB's built-in membership functions and methods and fuzzylite's extensions"
                         .into(),
                 ),
             ),

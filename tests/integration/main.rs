@@ -16,6 +16,7 @@ mod fis;
 mod fixtures;
 mod fll_export;
 mod fuzzylite_examples;
+mod fuzzylite_exports;
 mod lint;
 mod memory;
 mod properties;

@@ -1,22 +1,36 @@
 //! The `[System]` methods of a FIS: MATLAB's built-in names -> the
-//! IR's norms and defuzzifiers. Any other name is a custom MATLAB function
-//! (or a fuzzylite extension) and is not imported.
+//! IR's norms and defuzzifiers. fuzzylite's FIS exporter writes MATLAB's
+//! names where MATLAB has the norm and otherwise the norm's snake-case name,
+//! which is the language's (`einstein_product`, `hamacher_sum`; its
+//! FisExporter's `toString`), or failing that its class name
+//! (`EinsteinProduct`), and its importer reads all three: so does bbfm. Any
+//! other name is a custom MATLAB function and is not imported.
 
 use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 
-/// `AndMethod` and `ImpMethod`: `min` or `prod`.
+/// A norm by MATLAB's name, else the language's (fuzzylite's FIS name),
+/// else fuzzylite's class name.
+fn norm<V: Vocabulary>(name: &str) -> Option<V> {
+    V::from_matlab_name(name)
+        .or_else(|| V::from_name(name))
+        .or_else(|| V::from_fuzzylite_name(name))
+}
+
+/// `AndMethod` and `ImpMethod`: MATLAB's `min` or `prod`, or fuzzylite's t-norms.
 pub fn tnorm(name: &str) -> Option<TNorm> {
-    TNorm::from_matlab_name(name)
+    norm(name)
 }
 
-/// `OrMethod`: `max` or `probor` (a + b - ab); `sum` only aggregates.
+/// `OrMethod`: MATLAB's `max` or `probor` (a + b - ab), or fuzzylite's
+/// s-norms; MATLAB's `sum` only aggregates.
 pub fn or_method(name: &str) -> Option<SNorm> {
-    SNorm::from_matlab_name(name).filter(|s| *s != SNorm::UnboundedSum)
+    norm(name).filter(|s| *s != SNorm::UnboundedSum)
 }
 
-/// `AggMethod`: `max`, `probor` or `sum` (MATLAB's sum is not bounded by 1).
+/// `AggMethod`: `max`, `probor` or `sum` (MATLAB's sum is not bounded by
+/// 1), or fuzzylite's s-norms.
 pub fn agg_method(name: &str) -> Option<SNorm> {
-    SNorm::from_matlab_name(name)
+    norm(name)
 }
 
 /// How `DefuzzMethod` can be evaluated on an output with universe `[min, max]`.
@@ -81,7 +95,30 @@ mod tests {
         assert_eq!(or_method("probor"), Some(SNorm::AlgebraicSum));
         assert_eq!(or_method("sum"), None);
         assert_eq!(agg_method("sum"), Some(SNorm::UnboundedSum));
-        assert_eq!(agg_method("einstein_sum"), None);
+        assert_eq!(agg_method("mysnorm"), None);
+        assert_eq!(tnorm("mytnorm"), None);
+        // What fuzzylite's FisExporter writes for the norms MATLAB lacks.
+        for (written, expected) in [
+            ("bounded_difference", TNorm::BoundedDifference),
+            ("drastic_product", TNorm::DrasticProduct),
+            ("einstein_product", TNorm::EinsteinProduct),
+            ("hamacher_product", TNorm::HamacherProduct),
+            ("nilpotent_minimum", TNorm::NilpotentMinimum),
+            ("EinsteinProduct", TNorm::EinsteinProduct),
+        ] {
+            assert_eq!(tnorm(written), Some(expected), "{written}");
+        }
+        for (written, expected) in [
+            ("bounded_sum", SNorm::BoundedSum),
+            ("normalized_sum", SNorm::NormalizedSum),
+            ("drastic_sum", SNorm::DrasticSum),
+            ("einstein_sum", SNorm::EinsteinSum),
+            ("hamacher_sum", SNorm::HamacherSum),
+            ("nilpotent_maximum", SNorm::NilpotentMaximum),
+        ] {
+            assert_eq!(or_method(written), Some(expected), "{written}");
+            assert_eq!(agg_method(written), Some(expected), "{written}");
+        }
     }
 
     #[test]

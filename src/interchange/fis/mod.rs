@@ -35,7 +35,7 @@ mod variable;
 
 use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::interchange::build;
-use crate::ir::{Controller, Operators, Variable};
+use crate::ir::{Controller, HedgedConclusion, Operators, Variable};
 use crate::source::Span;
 use text::{Header, Piece, Section};
 
@@ -43,12 +43,51 @@ use text::{Header, Piece, Section};
 /// ends of the range included (evalfis's `NumSamplePoints` default).
 pub const SAMPLE_POINTS: usize = 101;
 
-/// What `Type=` says the file is.
+/// What `Type=` says the file is. The types MATLAB has follow MATLAB's
+/// evaluation; the two only fuzzylite writes follow fuzzylite's FIS reader
+/// (no default value, its resolution).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Kind {
     Mamdani,
     /// Takagi-Sugeno: `constant` and `linear` outputs, `wtaver` or `wtsum`.
     Sugeno,
+    /// fuzzylite's Tsukamoto: monotonic output terms, `wtaver` or `wtsum`.
+    Tsukamoto,
+    /// fuzzylite's hybrid: Mamdani outputs beside Takagi-Sugeno ones (every
+    /// term `constant` or `linear`), one `DefuzzMethod` for all (the first
+    /// output's): a Takagi-Sugeno output takes the weighted average.
+    Hybrid,
+}
+
+impl Kind {
+    /// Whether `output` is defuzzified by weighting its terms.
+    fn weighted(self, output: &Variable) -> bool {
+        match self {
+            Kind::Mamdani => false,
+            Kind::Sugeno | Kind::Tsukamoto => true,
+            Kind::Hybrid => output.terms.iter().all(|t| {
+                matches!(
+                    t.shape,
+                    crate::membership::Shape::Constant { .. }
+                        | crate::membership::Shape::Linear { .. }
+                )
+            }),
+        }
+    }
+
+    /// Whether the type is one only fuzzylite writes.
+    fn fuzzylites(self) -> bool {
+        matches!(self, Kind::Tsukamoto | Kind::Hybrid)
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Kind::Mamdani => "Mamdani",
+            Kind::Sugeno => "Takagi-Sugeno",
+            Kind::Tsukamoto => "Tsukamoto",
+            Kind::Hybrid => "hybrid",
+        }
+    }
 }
 
 /// `[System]` as written; resolved once every section is read, because the
@@ -197,8 +236,12 @@ impl<'a> Importer<'a> {
             self.place_terms(kind, &mut declared, true, inputs.len());
             let mut output = self.resolve(declared);
             // A weighted output has no set to sample (see the module notes).
-            if kind == Kind::Mamdani {
-                self.sample_like_matlab(&mut output);
+            if !kind.weighted(&output) {
+                if kind.fuzzylites() {
+                    sample_like_fuzzylite(&mut output);
+                } else {
+                    self.sample_like_matlab(&mut output);
+                }
             }
             outputs.push(output);
         }
@@ -208,19 +251,27 @@ impl<'a> Importer<'a> {
             inputs: &inputs,
             outputs: &outputs,
         };
-        let mut rules = Vec::new();
+        let (mut rules, mut hedged) = (Vec::new(), Vec::new());
         for line in &self.rules {
             match rules::parse(*line, &variables) {
                 Ok(parsed) => {
+                    for (consequent, hedges) in parsed.conclusion_hedges.iter().enumerate() {
+                        hedged.extend(hedges.iter().map(|&hedge| HedgedConclusion {
+                            behaviour: 0,
+                            rule: rules.len(),
+                            consequent,
+                            hedge,
+                        }));
+                    }
                     let label = format!("#{}", rules.len() + 1);
-                    rules.push(parsed.labelled(label, line.span));
+                    rules.push(parsed.rule.labelled(label, line.span));
                 }
                 Err(errors) => self.diagnostics.extend(errors),
             }
         }
         let span = self.rules_title.map(|t| t.span).unwrap_or_default();
         let behaviour = build::behaviour("rules".into(), operators, rules, span);
-        let controller = build::controller(inputs, outputs, vec![behaviour], settings, Vec::new());
+        let controller = build::controller(inputs, outputs, vec![behaviour], settings, hedged);
         (controller, self.diagnostics)
     }
 
@@ -242,6 +293,8 @@ impl<'a> Importer<'a> {
         match text::name(value) {
             Ok(name) if name.text == "mamdani" => Kind::Mamdani,
             Ok(name) if name.text == "sugeno" => Kind::Sugeno,
+            Ok(name) if name.text == "tsukamoto" => Kind::Tsukamoto,
+            Ok(name) if name.text == "hybrid" => Kind::Hybrid,
             Ok(name) => {
                 let construct = format!("the FIS type `{}`", name.text);
                 self.diagnostics.push(unsupported(construct, name.span));
@@ -332,6 +385,8 @@ impl<'a> Importer<'a> {
         for (value, key) in methods {
             let Some(value) = value else { continue };
             let name = match text::name(value) {
+                // fuzzylite writes `''` for a norm the engine lacks: the default.
+                Ok(name) if name.text.is_empty() => continue,
                 Ok(name) => name,
                 Err(e) => {
                     self.diagnostics.push(e);
@@ -372,6 +427,14 @@ impl<'a> Importer<'a> {
     }
 }
 
+/// fuzzylite's sampling of an output (FLL's default resolution, as an
+/// imported FLL engine has it), for the types only fuzzylite writes.
+fn sample_like_fuzzylite(output: &mut Variable) {
+    let cells = crate::interchange::fll::DEFAULT_RESOLUTION;
+    output.midpoints = Some(cells);
+    output.step = Some((output.max - output.min) / cells as f64);
+}
+
 fn missing(what: &str, title: Piece) -> Diagnostic {
     Problem::FisMissing {
         what: what.into(),
@@ -383,7 +446,7 @@ fn missing(what: &str, title: Piece) -> Diagnostic {
 fn custom(key: &str, name: Piece) -> Diagnostic {
     unsupported(
         format!(
-            "the {key} `{}` (not one of MATLAB's built-in methods)",
+            "the {key} `{}` (neither one of MATLAB's built-in methods nor one of fuzzylite's)",
             name.text
         ),
         name.span,

@@ -45,10 +45,8 @@ impl<'a> Importer<'a> {
         outputs: &[Variable],
     ) -> Vec<AggregateOutput> {
         let aggregation = match self.system.agg.map(text::name) {
-            // MATLAB ignores AggMethod here; the plain sum of the rules'
-            // strengths per term gives its weighted average and sum.
-            _ if kind == Kind::Sugeno => SNorm::UnboundedSum,
             None => SNorm::Maximum,
+            Some(Ok(name)) if name.text.is_empty() => SNorm::Maximum,
             Some(Ok(name)) => methods::agg_method(name.text).unwrap_or_else(|| {
                 self.diagnostics.push(custom("AggMethod", name));
                 SNorm::Maximum
@@ -59,6 +57,8 @@ impl<'a> Importer<'a> {
             }
         };
         let defuzz = match defuzz.map(text::name) {
+            // fuzzylite writes `''` for an output without a defuzzifier.
+            Some(Ok(name)) if name.text.is_empty() => None,
             Some(Ok(name)) => Some(name),
             Some(Err(e)) => {
                 self.diagnostics.push(e);
@@ -69,21 +69,34 @@ impl<'a> Importer<'a> {
         let mut warned = false;
         let mut settings = Vec::new();
         for output in outputs {
-            let defuzzifier = match (defuzz, kind) {
-                (None, Kind::Mamdani) => Defuzzifier::Centroid,
-                (None, Kind::Sugeno) => Defuzzifier::WeightedAverage,
-                (Some(name), _) => self.defuzzifier(kind, name, output, &mut warned),
+            let weighted_output = kind.weighted(output);
+            let defuzzifier = match defuzz {
+                None => fallback(weighted_output),
+                Some(name) if kind == Kind::Hybrid && weighted_output => {
+                    self.hybrid_weighted(name, output)
+                }
+                Some(name) => self.defuzzifier(kind, weighted_output, name, output, &mut warned),
             };
             let weighted = match kind {
                 Kind::Sugeno => WeightedType::TakagiSugeno,
-                Kind::Mamdani => WeightedType::Automatic,
+                Kind::Tsukamoto => WeightedType::Tsukamoto,
+                Kind::Hybrid if weighted_output => WeightedType::TakagiSugeno,
+                Kind::Mamdani | Kind::Hybrid => WeightedType::Automatic,
             };
             settings.push(AggregateOutput {
-                aggregation,
+                // MATLAB ignores AggMethod for a weighted output; the plain
+                // sum of the rules' strengths per term gives its weighted
+                // average and sum. fuzzylite's reader takes AggMethod.
+                aggregation: if weighted_output && !kind.fuzzylites() {
+                    SNorm::UnboundedSum
+                } else {
+                    aggregation
+                },
                 defuzzifier,
                 weighted,
-                // evalfis: "no rules fired ... output set to its mean range value".
-                default: Some((output.min + output.max) / 2.0),
+                // evalfis: "no rules fired ... output set to its mean range
+                // value"; fuzzylite's reader leaves NaN.
+                default: (!kind.fuzzylites()).then_some((output.min + output.max) / 2.0),
                 lock_previous: false,
                 lock_range: false,
                 ..AggregateOutput::default()
@@ -92,31 +105,58 @@ impl<'a> Importer<'a> {
         settings
     }
 
+    /// A hybrid FIS's one `DefuzzMethod` (its first output's) on an output
+    /// whose terms are all `constant` or `linear`: the weighted average,
+    /// unless it says `wtsum`, with a warning where it names an integral one.
+    fn hybrid_weighted(&mut self, name: Piece, output: &Variable) -> Defuzzifier {
+        match methods::defuzz(name.text, output.min, output.max) {
+            Defuzz::Sugeno if name.text == "wtsum" => Defuzzifier::WeightedSum,
+            Defuzz::Sugeno => Defuzzifier::WeightedAverage,
+            _ => {
+                let mut warning = Problem::FisIrregular {
+                    construct: format!(
+                        "`DefuzzMethod='{}'` in a hybrid FIS whose output `{}` is Takagi-Sugeno",
+                        name.text, output.name
+                    ),
+                    tool: "fuzzylite's hybrid engines do".into(),
+                    reading: format!(
+                        "a FIS has one DefuzzMethod, which fuzzylite's exporter takes from the first output; `{}` (all `constant` or `linear`) takes the weighted average (`wtaver`)",
+                        output.name
+                    ),
+                }
+                .at(name.span);
+                warning.severity = Severity::Warning;
+                self.diagnostics.push(warning);
+                Defuzzifier::WeightedAverage
+            }
+        }
+    }
+
     fn defuzzifier(
         &mut self,
         kind: Kind,
+        weighted_output: bool,
         name: Piece,
         output: &Variable,
         warned: &mut bool,
     ) -> Defuzzifier {
         let construct = match methods::defuzz(name.text, output.min, output.max) {
-            Defuzz::Sugeno if kind == Kind::Sugeno => {
+            Defuzz::Sugeno if weighted_output => {
                 return match name.text {
                     "wtsum" => Defuzzifier::WeightedSum,
                     _ => Defuzzifier::WeightedAverage,
                 };
             }
-            Defuzz::Exact(_) | Defuzz::Differs(..) | Defuzz::Unsupported(_)
-                if kind == Kind::Sugeno =>
-            {
+            Defuzz::Exact(_) | Defuzz::Differs(..) | Defuzz::Unsupported(_) if weighted_output => {
                 format!(
-                    "the Mamdani `DefuzzMethod='{}'` in a Takagi-Sugeno FIS",
-                    name.text
+                    "the Mamdani `DefuzzMethod='{}'` in a {} FIS",
+                    name.text,
+                    kind.name()
                 )
             }
             Defuzz::Exact(d) => return d,
             Defuzz::Differs(d, difference) => {
-                if !std::mem::replace(warned, true) {
+                if !std::mem::replace(warned, true) && !kind.fuzzylites() {
                     let mut warning = Problem::FisDiffers {
                         construct: format!("`DefuzzMethod='{}'`", name.text),
                         difference: difference.into(),
@@ -128,8 +168,9 @@ impl<'a> Importer<'a> {
                 return d;
             }
             Defuzz::Sugeno => format!(
-                "the Takagi-Sugeno `DefuzzMethod='{}'` in a Mamdani FIS",
-                name.text
+                "the Takagi-Sugeno `DefuzzMethod='{}'` in a {} FIS",
+                name.text,
+                kind.name()
             ),
             Defuzz::Unsupported(why) => format!(
                 "`DefuzzMethod='{}'` on output `{}`, {why}",
@@ -137,19 +178,20 @@ impl<'a> Importer<'a> {
             ),
             Defuzz::Unknown => {
                 self.diagnostics.push(custom("DefuzzMethod", name));
-                return fallback(kind);
+                return fallback(weighted_output);
             }
         };
         self.diagnostics.push(unsupported(construct, name.span));
-        fallback(kind)
+        fallback(weighted_output)
     }
 }
 
-/// The defuzzifier after an error: one the outputs' terms suit, so that
-/// the checks add nothing.
-fn fallback(kind: Kind) -> Defuzzifier {
-    match kind {
-        Kind::Mamdani => Defuzzifier::Centroid,
-        Kind::Sugeno => Defuzzifier::WeightedAverage,
+/// The defuzzifier after an error, or where none is named: one the
+/// output's terms suit, so that the checks add nothing.
+fn fallback(weighted_output: bool) -> Defuzzifier {
+    if weighted_output {
+        Defuzzifier::WeightedAverage
+    } else {
+        Defuzzifier::Centroid
     }
 }

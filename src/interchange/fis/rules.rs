@@ -4,8 +4,9 @@
 //! with `and` and `: 2` with `or`. A don't care (0) drops out: MATLAB gives
 //! it membership 1 under `and` and 0 under `or`, the neutral of each.
 //!
-//! fuzzylite's FIS files add hedges as fractions of an input index (`1.2` is
-//! `very` MF 1); MATLAB writes none, and they are read as fuzzylite does.
+//! fuzzylite's FIS files add hedges as fractions of an index (`1.2` is
+//! `very` MF 1), in conditions and conclusions; MATLAB writes none, and
+//! they are read as fuzzylite does.
 
 use super::text::{Piece, number};
 use crate::diagnostic::{Diagnostic, Problem};
@@ -21,8 +22,15 @@ pub struct Variables<'a> {
 
 const SHAPE: &str = "a rule `inputs, outputs (weight) : connective`";
 
+/// A rule line read: the rule, and per consequent the hedges fuzzylite
+/// wrote on its conclusion (`1.2` is `very` MF 1), in the order they apply.
+pub struct FisRule {
+    pub rule: ParsedRule,
+    pub conclusion_hedges: Vec<Vec<Hedge>>,
+}
+
 /// Parses one rule line; every error of the line, if any.
-pub fn parse(line: Piece, variables: &Variables) -> Result<ParsedRule, Vec<Diagnostic>> {
+pub fn parse(line: Piece, variables: &Variables) -> Result<FisRule, Vec<Diagnostic>> {
     let (inputs, rest) = line
         .split_once(',')
         .ok_or_else(|| vec![line.expected(SHAPE)])?;
@@ -63,10 +71,11 @@ pub fn parse(line: Piece, variables: &Variables) -> Result<ParsedRule, Vec<Diagn
             parts.push(part);
         }
     }
-    let mut consequents = Vec::new();
+    let (mut consequents, mut conclusion_hedges) = (Vec::new(), Vec::new());
     for (output, code) in codes(outputs, variables.outputs, "output", &mut errors) {
-        if let Some(term) = conclusion(output, code, variables.outputs, &mut errors) {
+        if let Some((term, hedges)) = conclusion(output, code, variables.outputs, &mut errors) {
             consequents.push(Consequent { output, term });
+            conclusion_hedges.push(hedges);
         }
     }
     if !errors.is_empty() {
@@ -77,11 +86,14 @@ pub fn parse(line: Piece, variables: &Variables) -> Result<ParsedRule, Vec<Diagn
         (_, true) => Antecedent::And(parts),
         (_, false) => Antecedent::Or(parts),
     };
-    Ok(ParsedRule {
-        antecedent,
-        consequents,
-        weight,
-        weight_span: weight_text.span,
+    Ok(FisRule {
+        rule: ParsedRule {
+            antecedent,
+            consequents,
+            weight,
+            weight_span: weight_text.span,
+        },
+        conclusion_hedges,
     })
 }
 
@@ -208,7 +220,7 @@ fn conclusion(
     code: Code,
     outputs: &[Variable],
     errors: &mut Vec<Diagnostic>,
-) -> Option<usize> {
+) -> Option<(usize, Vec<Hedge>)> {
     let unsupported = |construct: String| Problem::FisUnsupported { construct }.at(code.piece.span);
     if code.value < 0.0 {
         errors.push(unsupported(format!(
@@ -218,14 +230,15 @@ fn conclusion(
         )));
         return None;
     }
-    if code.value.fract() != 0.0 {
+    let fraction = code.value.fract();
+    let Some(hedges) = hedge(fraction).filter(|_| (fraction - 0.99).abs() >= 1e-9) else {
         errors.push(unsupported(format!(
-            "a hedge in a conclusion (`{}`)",
+            "the conclusion `{}` (a fraction that is no hedge code)",
             code.piece.text
         )));
         return None;
-    }
-    term_index(&code, &outputs[output], errors)
+    };
+    Some((term_index(&code, &outputs[output], errors)?, hedges))
 }
 
 #[cfg(test)]
@@ -259,6 +272,10 @@ mod tests {
     }
 
     fn rule(text: &str) -> Result<ParsedRule, Vec<Diagnostic>> {
+        fis_rule(text).map(|r| r.rule)
+    }
+
+    fn fis_rule(text: &str) -> Result<FisRule, Vec<Diagnostic>> {
         let inputs = [variable("a", 3), variable("b", 2)];
         let outputs = [variable("u", 3), variable("v", 2)];
         parse(
@@ -318,16 +335,32 @@ mod tests {
     }
 
     #[test]
+    fn fuzzylite_hedge_codes_on_conclusions_are_read() {
+        let parsed = fis_rule("1 0, 1.3 2.4 (1) : 1").expect("a rule");
+        assert_eq!(
+            parsed.rule.consequents,
+            vec![
+                Consequent { output: 0, term: 0 },
+                Consequent { output: 1, term: 1 }
+            ]
+        );
+        assert_eq!(
+            parsed.conclusion_hedges,
+            vec![vec![Hedge::Extremely], vec![Hedge::Very, Hedge::Very]]
+        );
+    }
+
+    #[test]
     fn every_error_of_a_line_is_reported() {
         assert_eq!(
-            messages("4 x, -1 1.2 (w) : 3"),
+            messages("4 x, -1 1.7 (w) : 3"),
             vec![
                 "expected `1` (and) or `2` (or), found `3`",
                 "expected a number, found `w`",
                 "expected a number, found `x`",
                 "membership function 4 of `a` does not exist: it has 3",
                 "bbfm cannot import a negated conclusion (`-1`: output is not MF 1) yet",
-                "bbfm cannot import a hedge in a conclusion (`1.2`) yet",
+                "bbfm cannot import the conclusion `1.7` (a fraction that is no hedge code) yet",
             ]
         );
         assert_eq!(

@@ -1,5 +1,8 @@
 //! MATLAB's membership functions (name and parameter order as its
-//! documentation gives them) -> bbfm shapes with the same values.
+//! documentation gives them) -> bbfm shapes with the same values, and the
+//! extensions fuzzylite's FIS exporter writes for its other terms
+//! (`rampmf`, `cosinemf`, `concavemf`, `spikemf`, `binarymf`, `rectmf`,
+//! `discretemf`: `membership::SHAPES`' `fuzzylite_fis`, in fuzzylite's order).
 //!
 //! The orders differ from fuzzylite's: `gaussmf` is `[sigma c]`, `gbellmf`
 //! `[a b c]` (width, slope, centre), `sigmf` `[a c]` (slope, inflection),
@@ -8,18 +11,20 @@
 //! per input in input order, then the constant (`a1 x1 + ... + an xn + c`);
 //! whether n is the number of inputs is for `finish` to say.
 
-use crate::membership::{Shape, matlab_row};
+use crate::membership::{Shape, fis_row};
 
 /// Why a MATLAB membership function could not become a shape.
 #[derive(Debug, PartialEq)]
 pub enum MfError {
-    /// Not one of MATLAB's built-in functions: a custom function, or a
-    /// fuzzylite extension such as `rampmf`.
+    /// Neither one of MATLAB's built-in functions nor one of the extensions
+    /// fuzzylite's FIS exporter writes (`rampmf`): a custom function.
     Unknown,
     /// `linear` without even its constant.
     EmptyLinear,
     /// The number of parameters the function takes.
     Arity(usize),
+    /// `discretemf` without an even, non-zero number of values.
+    Pairs,
     /// A parameter combination MATLAB evaluates in a way no shape matches.
     Unsupported(&'static str),
 }
@@ -42,11 +47,14 @@ pub fn shape(kind: &str, p: &[f64]) -> Result<Shape, MfError> {
         "linsmf" | "linzmf" => return linear_shoulder(kind == "linsmf", p[0], p[1]),
         _ => {}
     }
-    let (row, foreign) = matlab_row(kind)
-        .and_then(|row| Some((row, row.matlab?)))
-        .ok_or(MfError::Unknown)?;
-    if p.len() != row.parameters.len() {
+    let (row, foreign) = fis_row(kind).ok_or(MfError::Unknown)?;
+    // fuzzylite's `discretemf` is its points `x1 y1 x2 y2 ...`, any number.
+    let any_length = foreign.order.is_empty();
+    if !any_length && p.len() != row.parameters.len() {
         return Err(MfError::Arity(row.parameters.len()));
+    }
+    if any_length && (p.is_empty() || !p.len().is_multiple_of(2)) {
+        return Err(MfError::Pairs);
     }
     match kind {
         // MATLAB switches smf and zmf to a step when a >= b, at (a + b) / 2;
@@ -69,10 +77,8 @@ pub fn arity(kind: &str) -> Option<usize> {
         "linear" => None,
         "linsmf" | "linzmf" => Some(2),
         _ => {
-            let row = matlab_row(kind)?;
-            row.matlab
-                .filter(|foreign| !foreign.order.is_empty())
-                .map(|_| row.parameters.len())
+            let (row, foreign) = fis_row(kind)?;
+            (!foreign.order.is_empty()).then_some(row.parameters.len())
         }
     }
 }
@@ -84,7 +90,7 @@ pub fn written_position(kind: &str, count: usize) -> Vec<usize> {
     match kind {
         // A falling ramp is written from its 0 end: `linzmf [a b]` is `ramp(b, a)`.
         "linzmf" => vec![1, 0],
-        _ => match matlab_row(kind).and_then(|row| row.matlab) {
+        _ => match fis_row(kind).map(|(_, foreign)| foreign) {
             Some(foreign) if foreign.order.len() == count || foreign.order.is_empty() => {
                 foreign.written_positions(count)
             }
@@ -273,7 +279,14 @@ mod tests {
             })
         );
         assert_eq!(shape("linear", &[]), Err(MfError::EmptyLinear));
-        assert_eq!(shape("rampmf", &[1.0, 2.0]), Err(MfError::Unknown));
+        assert_eq!(
+            shape("rampmf", &[1.0, 2.0]),
+            Ok(Shape::Ramp {
+                start: 1.0,
+                end: 2.0
+            })
+        );
+        assert_eq!(shape("discretemf", &[1.0, 2.0, 3.0]), Err(MfError::Pairs));
         assert_eq!(shape("mymf", &[]), Err(MfError::Unknown));
         assert_eq!(
             shape("constant", &[0.25]),

@@ -24,7 +24,7 @@ impl<'a> Importer<'a> {
         let variable = &mut declared.variable;
         for (term, written) in variable.terms.iter_mut().zip(&declared.kinds) {
             let refusal = match (&term.shape, output, kind) {
-                (Shape::Linear { coefficients, .. }, true, Kind::Sugeno) => {
+                (Shape::Linear { coefficients, .. }, true, Kind::Sugeno | Kind::Hybrid) => {
                     if coefficients.len() > inputs {
                         self.unpad_linear(term, inputs);
                         continue;
@@ -48,11 +48,14 @@ impl<'a> Importer<'a> {
                     "a `linear` membership function on the input `{}` (only Takagi-Sugeno outputs have them)",
                     variable.name
                 ),
-                (Shape::Linear { .. }, true, Kind::Mamdani) => format!(
-                    "a `linear` membership function on the output `{}` of a Mamdani FIS",
-                    variable.name
+                (Shape::Linear { .. }, true, Kind::Mamdani | Kind::Tsukamoto) => format!(
+                    "a `linear` membership function on the output `{}` of a {} FIS",
+                    variable.name,
+                    kind.name()
                 ),
-                (Shape::Constant { .. }, _, _) | (_, false, _) | (_, true, Kind::Mamdani) => {
+                (Shape::Constant { .. }, _, _)
+                | (_, false, _)
+                | (_, true, Kind::Mamdani | Kind::Tsukamoto | Kind::Hybrid) => {
                     continue;
                 }
                 (_, true, Kind::Sugeno) => format!(

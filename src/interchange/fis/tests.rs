@@ -155,7 +155,7 @@ fn sugeno_misfits_and_other_unsupported_constructs_are_named_at_their_place() {
         vec![
             (
                 "E0511",
-                "bbfm cannot import the AndMethod `mytnorm` (not one of MATLAB's built-in methods) yet"
+                "bbfm cannot import the AndMethod `mytnorm` (neither one of MATLAB's built-in methods nor one of fuzzylite's) yet"
                     .into()
             ),
             (

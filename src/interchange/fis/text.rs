@@ -203,6 +203,24 @@ pub fn number(piece: Piece) -> Result<f64, Diagnostic> {
 
 /// `[a b c]`: the numbers and each one's place.
 pub fn vector<'a>(value: Piece<'a>) -> Result<Vec<(f64, Piece<'a>)>, Vec<Diagnostic>> {
+    let numbers = vector_with_infinities(value)?;
+    let errors: Vec<Diagnostic> = numbers
+        .iter()
+        .filter(|n| n.0.is_infinite())
+        .map(|n| Problem::NotFinite.at(n.1.span))
+        .collect();
+    if errors.is_empty() {
+        Ok(numbers)
+    } else {
+        Err(errors)
+    }
+}
+
+/// `[a b c]` where a value may be `inf` or `-inf` (fuzzylite writes a
+/// binary term's direction so); which may be is for the caller to say.
+pub fn vector_with_infinities<'a>(
+    value: Piece<'a>,
+) -> Result<Vec<(f64, Piece<'a>)>, Vec<Diagnostic>> {
     let inner = value
         .text
         .strip_prefix('[')
@@ -212,6 +230,15 @@ pub fn vector<'a>(value: Piece<'a>) -> Result<Vec<(f64, Piece<'a>)>, Vec<Diagnos
     let mut numbers = Vec::new();
     let mut errors = Vec::new();
     for word in inner.words() {
+        let infinity = match word.text.to_ascii_lowercase().as_str() {
+            "inf" | "+inf" => Some(f64::INFINITY),
+            "-inf" => Some(f64::NEG_INFINITY),
+            _ => None,
+        };
+        if let Some(infinity) = infinity {
+            numbers.push((infinity, word));
+            continue;
+        }
         match number(word) {
             Ok(n) => numbers.push((n, word)),
             Err(e) => errors.push(e),
@@ -263,6 +290,9 @@ mod tests {
         assert!(vector(Piece::new("[1 x]", 0)).is_err());
         assert!(vector(Piece::new("1 2", 0)).is_err());
         assert!(number(Piece::new("inf", 0)).is_err());
+        assert!(vector(Piece::new("[1 -inf]", 0)).is_err());
+        let binary = vector_with_infinities(Piece::new("[1 -inf]", 0)).expect("numbers");
+        assert_eq!(binary[1].0, f64::NEG_INFINITY);
         assert!(name(Piece::new("'open", 0)).is_err());
     }
 }

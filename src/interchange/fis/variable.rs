@@ -5,7 +5,7 @@ use super::text::{self, Piece, Section};
 use super::{Declared, Importer, duplicate, unsupported};
 use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::ir::{Term, Variable};
-use crate::membership::Shape;
+use crate::membership::{Shape, fis_row, infinity_allowed};
 use crate::source::Span;
 
 impl<'a> Importer<'a> {
@@ -79,6 +79,15 @@ impl<'a> Importer<'a> {
                     Err(errors) => self.diagnostics.extend(errors.iter().cloned()),
                 }
             }
+            // fuzzylite's reader takes `Enabled=` (1 or 0) on a variable.
+            "Enabled" => match text::number(value) {
+                Ok(1.0) => {}
+                Ok(_) => {
+                    let construct = format!("a disabled variable (`Enabled={}`)", value.text);
+                    self.diagnostics.push(unsupported(construct, value.span));
+                }
+                Err(e) => self.diagnostics.push(e),
+            },
             "NumMFs" => {
                 self.diagnostics
                     .extend(repeated(declared.num_mfs.is_some()));
@@ -137,6 +146,10 @@ impl<'a> Importer<'a> {
                 .extend(padding_warning(kind.text, arity, &dropped));
         }
         let values: Vec<f64> = parameters.iter().map(|p| p.0).collect();
+        if let Some(errors) = misplaced_infinities(kind.text, &parameters) {
+            self.diagnostics.extend(errors);
+            return (stand_in(name.text, name.span), kind);
+        }
         let construct = match shapes::shape(kind.text, &values) {
             Ok(shape) => {
                 let written = shapes::written_position(kind.text, values.len());
@@ -161,9 +174,14 @@ impl<'a> Importer<'a> {
                 return (stand_in(name.text, name.span), kind);
             }
             Err(MfError::Unknown) => format!(
-                "the membership function `{}` (not one of MATLAB's built-in functions)",
+                "the membership function `{}` (neither one of MATLAB's built-in functions nor one of fuzzylite's)",
                 kind.text
             ),
+            Err(MfError::Pairs) => {
+                let expected = "points `x1 y1 x2 y2 ...`, an even number of values";
+                self.diagnostics.push(list.expected(expected));
+                return (stand_in(name.text, name.span), kind);
+            }
             Err(MfError::EmptyLinear) => {
                 let expected = "one coefficient per input, then the constant";
                 self.diagnostics.push(list.expected(expected));
@@ -176,6 +194,23 @@ impl<'a> Importer<'a> {
         self.diagnostics.push(unsupported(construct, kind.span));
         (stand_in(name.text, name.span), kind)
     }
+}
+
+/// An infinite value anywhere but where the shape allows one (binary's
+/// direction): each as an error.
+fn misplaced_infinities(kind: &str, parameters: &[(f64, Piece)]) -> Option<Vec<Diagnostic>> {
+    let shape = fis_row(kind).map(|(row, _)| row.bbfm);
+    let positions = shapes::written_position(kind, parameters.len());
+    let errors: Vec<Diagnostic> = positions
+        .iter()
+        .enumerate()
+        .filter_map(|(index, &written)| {
+            let (value, piece) = parameters.get(written)?;
+            let allowed = shape.is_some_and(|s| infinity_allowed(s, index));
+            (value.is_infinite() && !allowed).then(|| Problem::NotFinite.at(piece.span))
+        })
+        .collect();
+    (!errors.is_empty()).then_some(errors)
 }
 
 /// Older MATLAB versions pad every parameter vector with zeros to the
@@ -213,13 +248,27 @@ type Parts<'a> = (Piece<'a>, Piece<'a>, Vec<(f64, Piece<'a>)>, Piece<'a>);
 fn membership_function(value: Piece<'_>) -> Result<Parts<'_>, Vec<Diagnostic>> {
     let (name, rest) = up_to(value, ':').map_err(|e| vec![e])?;
     let (kind, list) = up_to(rest, ',').map_err(|e| vec![e])?;
-    let parameters = text::vector(list)?;
+    if kind.text == "function" {
+        // Its "parameters" are a formula, not numbers: one error, not one per word.
+        let construct = "fuzzylite's `function` term (a formula over the inputs)".to_string();
+        return Err(vec![unsupported(construct, kind.span)]);
+    }
+    let parameters = text::vector_with_infinities(list)?;
     Ok((name, kind, parameters, list))
 }
 
 /// A name (quoted or bare) and what follows `separator` after it.
 fn up_to(piece: Piece, separator: char) -> Result<(Piece, Piece), Diagnostic> {
     let shape = "a membership function `'name':'type',[parameters]`";
+    // fuzzylite 6 writes `'binarymf,[...]` without the closing quote, and
+    // its reader drops every quote: read the name as bare after the open one.
+    let unclosed = piece.text.starts_with('\'')
+        && piece.text[1..]
+            .find('\'')
+            .is_none_or(|close| piece.text[1..1 + close].contains(separator));
+    if unclosed {
+        return up_to(piece.slice(1..piece.text.len()), separator);
+    }
     let (name, rest) = if piece.text.starts_with('\'') {
         let close = piece.text[1..]
             .find('\'')
