@@ -405,3 +405,49 @@ proptest! {
         imports_without_panic(&text);
     }
 }
+
+/// jFuzzyLogic's reading of outputs without `RANGE` (the universe from the
+/// terms), a hedge in a conclusion, an output in a condition and a term
+/// name given twice (a rule means the last): the fixture decides as
+/// pyfuzzylite decides the same engine written in FLL with the estimated
+/// ranges (`chained_without_ranges.fll`), within 1e-6 on 101 inputs.
+#[test]
+fn jfuzzylogic_style_outputs_without_ranges_read_as_jfuzzylogic_does() {
+    let fcl = source("tests/data/fcl/jfuzzylogic/chained_without_ranges.fcl");
+    let (controller, diagnostics) = analyse(&fcl);
+    assert!(
+        diagnostics.is_empty(),
+        "{}",
+        bbfm::render::render(&fcl, &diagnostics)
+    );
+    let universes: Vec<(f64, f64)> = controller.outputs.iter().map(|o| (o.min, o.max)).collect();
+    // tip: the triangle's 0 to the trapezoid's 20; level: the gaussian's 8 +- 4 * 2.5.
+    assert_eq!(universes, vec![(0.0, 20.0), (-2.0, 18.0)]);
+    let bbfm::ir::Fusion::Aggregate {
+        hedged_conclusions, ..
+    } = &controller.fusion
+    else {
+        panic!("an aggregate fusion");
+    };
+    assert_eq!(hedged_conclusions.len(), 1);
+    assert_eq!(
+        controller.behaviours[0].rules[2].consequents[0].term, 1,
+        "the last `big`"
+    );
+    let Some(_) = super::fuzzylite_examples::engines("jFuzzyLogic-style FCL against pyfuzzylite")
+    else {
+        return;
+    };
+    let fll = super::common::root().join("tests/data/fcl/jfuzzylogic/chained_without_ranges.fll");
+    let rows: Vec<Vec<f64>> = (0..=100).map(|i| vec![i as f64 / 10.0]).collect();
+    let expected = super::fuzzylite_examples::pyfuzzylite_outputs(&fll, &rows);
+    let mut engine = Engine::new(bbfm::compile::compile(&controller));
+    for (row, expected) in rows.iter().zip(&expected) {
+        let decided = engine.decide(row).expect("a decision").to_vec();
+        assert!(
+            agrees(&decided, expected),
+            "service {}: {decided:?}, pyfuzzylite {expected:?}",
+            row[0]
+        );
+    }
+}

@@ -38,28 +38,56 @@ const REFUSED: &[(&str, &str)] = &[
 /// the module notes can tell from the FLL file.
 const FIS_LOSSY: &[(&str, &str)] = &[];
 
-/// Exports bbfm does not read or evaluate alike yet, with why; each entry is
-/// a failure the test expects (an entry that passes fails the test).
-const NOT_YET: &[(&str, &str)] = &[
-    ("mamdani/laundry.fcl", "an output in a rule's condition"),
-    (
-        "mamdani/simple_dimmer_chained.fcl",
-        "an output in a rule's condition",
-    ),
-    (
-        "mamdani/simple_dimmer_inverse.fcl",
-        "an output in a rule's condition",
-    ),
-    (
-        "takagi_sugeno/matlab/juggler.fis",
-        "the FIS numbers the term fuzzylite C++ means by a repeated name, the first, where pyfuzzylite's reference means the last",
-    ),
-    ("takagi_sugeno/matlab/juggler.fcl", "a repeated term name"),
-    (
-        "takagi_sugeno/octave/sugeno_tip_calculator.fcl",
-        "a hedge in a conclusion",
-    ),
-];
+/// Exports checked against fuzzylite C++'s own numbers (`fuzzylite -of fld`
+/// on the reference's inputs) rather than pyfuzzylite's reference, with why.
+const CPP_REFERENCE: &[(&str, &str)] = &[(
+    "takagi_sugeno/matlab/juggler.fis",
+    "the FIS numbers the term fuzzylite C++ means by the repeated name `out1mf` (the first); pyfuzzylite's reference means the last",
+)];
+
+/// What fuzzylite C++ computes for the inputs of `rows`.
+fn cpp_outputs(fll: &Path, rows: &[Vec<f64>], dir: &Path) -> Vec<Vec<f64>> {
+    let inputs = dir.join("cpp-inputs.fld");
+    let outputs = dir.join("cpp-outputs.fld");
+    let text: String = rows
+        .iter()
+        .map(|r| r.iter().map(|x| format!("{x:?} ")).collect::<String>() + "\n")
+        .collect();
+    std::fs::write(&inputs, text).expect("the inputs");
+    let status = Command::new("fuzzylite")
+        .arg("-i")
+        .arg(fll)
+        .args([
+            "-if",
+            "fll",
+            "-of",
+            "fld",
+            "-dheader",
+            "false",
+            "-decimals",
+            "12",
+            "-d",
+        ])
+        .arg(&inputs)
+        .arg("-o")
+        .arg(&outputs)
+        .output()
+        .expect("fuzzylite runs");
+    assert!(
+        status.status.success(),
+        "fuzzylite failed on {}",
+        fll.display()
+    );
+    std::fs::read_to_string(&outputs)
+        .expect("fuzzylite's values")
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .map(|w| w.parse().expect("a number"))
+                .collect()
+        })
+        .collect()
+}
 
 /// Whether Debian's `fuzzylite` command is here; says so where it is not.
 fn fuzzylite_command() -> bool {
@@ -150,7 +178,12 @@ fn compare_mode(fis: bool, controller: &Controller) -> Compare {
 }
 
 /// Rows compared and rows off the reference, with the first of them.
-fn evaluate(fll: &Path, controller: &Controller, mode: Compare) -> (usize, usize, Option<String>) {
+fn evaluate(
+    fll: &Path,
+    controller: &Controller,
+    mode: Compare,
+    cpp: Option<&Path>,
+) -> (usize, usize, Option<String>) {
     let inputs = controller.inputs.len();
     let weighted: Vec<bool> = match &controller.fusion {
         Fusion::Aggregate { outputs, .. } => outputs
@@ -163,7 +196,17 @@ fn evaluate(fll: &Path, controller: &Controller, mode: Compare) -> (usize, usize
     let (mut rows, mut off, mut first) = (0, 0, None);
     let name = fll.display().to_string();
     let stale = is_stale(&name[name.find("examples/").map_or(0, |i| i + 9)..]);
-    for (line, values) in reference_rows(fll, stale, inputs) {
+    let mut reference = reference_rows(fll, stale, inputs);
+    if let Some(dir) = cpp {
+        let asked: Vec<Vec<f64>> = reference
+            .iter()
+            .map(|(_, v)| v[..inputs].to_vec())
+            .collect();
+        for ((_, values), computed) in reference.iter_mut().zip(cpp_outputs(fll, &asked, dir)) {
+            *values = computed;
+        }
+    }
+    for (line, values) in reference {
         let expected = &values[inputs..];
         let decided = engine
             .decide(&values[..inputs])
@@ -258,12 +301,18 @@ fn fuzzylites_fis_and_fcl_exports_read_and_give_fuzzylites_numbers() {
                 continue;
             }
             let mode = compare_mode(fis, &analysis.controller);
-            let (rows, off, first) = evaluate(fll, &analysis.controller, mode);
+            let cpp = CPP_REFERENCE.iter().find(|(l, _)| *l == label);
+            let (rows, off, first) =
+                evaluate(fll, &analysis.controller, mode, cpp.map(|_| out.as_path()));
             evaluated += 1;
             let note = match mode {
                 Compare::All => "",
                 Compare::FiredWeighted => "(MATLAB's type: fired rows, weighted outputs) ",
-            };
+            }
+            .to_string()
+                + &cpp.map_or(String::new(), |(_, why)| {
+                    format!("(against fuzzylite C++: {why}) ")
+                });
             println!(
                 "{label:<52} {rows:>6} {off:>6}  {note}{}",
                 first.clone().unwrap_or_default()
@@ -281,21 +330,7 @@ fn fuzzylites_fis_and_fcl_exports_read_and_give_fuzzylites_numbers() {
         "{read} files read, {evaluated} evaluated, {refused} refused, {unwritten} not written by fuzzylite 6, {} failures",
         failures.len()
     );
-    let unexpected: Vec<&String> = failures
-        .iter()
-        .filter(|f| {
-            !NOT_YET
-                .iter()
-                .any(|(label, _)| f.starts_with(&format!("{label}:")))
-        })
-        .collect();
-    assert!(unexpected.is_empty(), "{unexpected:#?}");
-    for (label, why) in NOT_YET {
-        assert!(
-            failures.iter().any(|f| f.starts_with(&format!("{label}:"))),
-            "{label} passes now: remove it from NOT_YET ({why})"
-        );
-    }
+    assert!(failures.is_empty(), "{failures:#?}");
     assert_eq!(refused, 2 * REFUSED.len());
 }
 

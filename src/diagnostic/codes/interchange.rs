@@ -97,7 +97,7 @@ pub const CODES: &[Code] = &[
         code: "E0534",
         name: "fcl-duplicate",
         summary: "an FCL name declared twice",
-        doc: "A variable, term, rule block or rule label (within its block) declared twice; keep one.\n\nExample: two `RULE 1 :` in one rule block.",
+        doc: "A variable, rule block or rule label (within its block) declared twice; keep one. (A term name a variable repeats is kept: a rule means the last term of the name, as pyfuzzylite and jFuzzyLogic read it.)\n\nExample: two `RULE 1 :` in one rule block.",
     },
     Code {
         code: "E0535",

@@ -39,11 +39,15 @@
 //! fallback when the aggregation is none: what `interchange::fll` makes of
 //! the same engine written with `aggregation: none`.
 //!
+//! Rules may read an output's degree so far in a condition (`IF power IS
+//! low`, fuzzylite's chained engines, as in FLL) and put hedges on a
+//! conclusion (`THEN tip IS very high`; not `not` or `any`).
+//!
 //! Not supported (each an error naming it): jFuzzyLogic's `COGF`,
 //! `SINGLETONS`, `FUNCTION` and fuzzylite's `Function` terms, shape
-//! parameters naming variables,
-//! hedges in conclusions, a disabled variable or block, a type other than
-//! `REAL`, an output without a `RANGE`, several function blocks.
+//! parameters naming variables, a disabled variable or block, a type other
+//! than `REAL`, an output without a `RANGE` whose terms bound no universe,
+//! several function blocks.
 //!
 //! # Defaults and what the readers do differently
 //! bbfm follows fuzzylite wherever a file is read alike by both; where
@@ -71,6 +75,11 @@
 //!   otherwise. jFuzzyLogic sets the default to NaN instead and never locks.
 //! - An input without `RANGE` is unbounded (fuzzylite: -inf .. inf);
 //!   jFuzzyLogic estimates it from the terms, which only matters to its plots.
+//! - An output without `RANGE`: fuzzylite cannot defuzzify it; bbfm takes
+//!   jFuzzyLogic's universe from the terms (`shapes::estimated_universe`).
+//! - A term name a variable repeats: a rule means the last term of the name
+//!   (pyfuzzylite's reading of FLL; jFuzzyLogic keeps terms in a map by
+//!   name, so the last replaces the first); fuzzylite C++ means the first.
 //! - Point lists hold the first and last y outside the points and
 //!   interpolate linearly between (IEC, jFuzzyLogic's
 //!   `MembershipFunctionPieceWiseLinear`, fuzzylite's `Discrete`).
@@ -91,7 +100,9 @@ pub use write::write;
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::fuzzy::{Defuzzifier, SNorm, TNorm, Vocabulary};
 use crate::interchange::build;
-use crate::ir::{AggregateOutput, Behaviour, Controller, Operators, Rule, Term, Variable};
+use crate::ir::{
+    AggregateOutput, Behaviour, Controller, HedgedConclusion, Operators, Rule, Term, Variable,
+};
 use crate::source::Span;
 use lex::{Kind, Statement, Token};
 use names::Method;
@@ -149,6 +160,8 @@ struct Importer<'a> {
     outputs: Vec<Variable>,
     settings: Vec<OutputSettings>,
     blocks: Vec<RuleBlockDraft<'a>>,
+    /// The hedges of the rules' conclusions (`THEN y IS very high`).
+    hedged: Vec<HedgedConclusion>,
     diagnostics: Vec<Diagnostic>,
     block: Block,
     /// Where the open block started, for a missing end keyword.
@@ -165,6 +178,7 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
         outputs: Vec::new(),
         settings: Vec::new(),
         blocks: Vec::new(),
+        hedged: Vec::new(),
         diagnostics: Vec::new(),
         block: Block::Top,
         block_span: Span::default(),
@@ -577,15 +591,8 @@ impl<'a> Importer<'a> {
         } else {
             &mut self.inputs[index]
         };
-        if let Some(first) = variable.terms.iter().find(|t| t.name == name.text) {
-            let diagnostic = Problem::FclDuplicate {
-                what: "term",
-                name: format!("{}.{}", variable.name, name.text),
-            }
-            .at(name.span)
-            .with_note(first.span, "first declared here");
-            return self.error(diagnostic);
-        }
+        // A repeated term name is kept: a rule means the last term of the
+        // name (see the module notes).
         variable.terms.push(Term {
             name: name.text.to_string(),
             shape: parsed.shape,
@@ -645,28 +652,35 @@ impl<'a> Importer<'a> {
 
     fn finish(mut self) -> (Controller, Vec<Diagnostic>) {
         for (variable, settings) in self.outputs.iter_mut().zip(&self.settings) {
-            if settings.setting.defuzzifier.is_weighted() && settings.has_range {
+            if !settings.has_range {
+                // jFuzzyLogic takes the universe from the terms.
+                match shapes::estimated_universe(&variable.terms) {
+                    Some(universe) => (variable.min, variable.max) = universe,
+                    None => {
+                        self.diagnostics.push(
+                            Problem::FclUnsupported {
+                                construct: "an output without a `RANGE` whose terms do not bound a universe (jFuzzyLogic's estimate needs each term's support)".into(),
+                            }
+                            .at(variable.span),
+                        );
+                        // A placeholder universe keeps the later stages quiet.
+                        (variable.min, variable.max) = (0.0, 1.0);
+                    }
+                }
+            }
+            if settings.setting.defuzzifier.is_weighted() {
                 // No set, so no grid (as `interchange::fll`).
                 continue;
             }
-            if settings.has_range {
-                variable.midpoints = Some(DEFAULT_RESOLUTION);
-                variable.step = Some((variable.max - variable.min) / DEFAULT_RESOLUTION as f64);
-            } else {
-                self.diagnostics.push(
-                    Problem::FclUnsupported {
-                        construct: "an output without a `RANGE`".into(),
-                    }
-                    .at(variable.span),
-                );
-                // A placeholder universe keeps the later stages quiet.
-                (variable.min, variable.max) = (0.0, 1.0);
-                variable.midpoints = Some(DEFAULT_RESOLUTION);
-                variable.step = Some(1.0 / DEFAULT_RESOLUTION as f64);
-            }
+            variable.midpoints = Some(DEFAULT_RESOLUTION);
+            variable.step = Some((variable.max - variable.min) / DEFAULT_RESOLUTION as f64);
         }
         let blocks = std::mem::take(&mut self.blocks);
-        let behaviours: Vec<Behaviour> = blocks.iter().map(|b| self.behaviour(b)).collect();
+        let behaviours: Vec<Behaviour> = blocks
+            .iter()
+            .enumerate()
+            .map(|(i, b)| self.behaviour(i, b))
+            .collect();
         for (block, behaviour) in blocks.iter().zip(&behaviours) {
             let Some((aggregation, span)) = block.aggregation else {
                 continue;
@@ -702,13 +716,13 @@ impl<'a> Importer<'a> {
             self.outputs,
             behaviours,
             self.settings.into_iter().map(|s| s.setting).collect(),
-            Vec::new(),
+            self.hedged,
         );
         (controller, self.diagnostics)
     }
 
     /// A rule block as a behaviour, its rules parsed now that every variable is known.
-    fn behaviour(&mut self, block: &RuleBlockDraft) -> Behaviour {
+    fn behaviour(&mut self, index: usize, block: &RuleBlockDraft) -> Behaviour {
         let operators = Operators {
             conjunction: block
                 .conjunction
@@ -746,6 +760,15 @@ impl<'a> Importer<'a> {
                         continue;
                     }
                     let label = label.unwrap_or_else(|| format!("#{}", rules.len() + 1));
+                    for (consequent, hedges) in parsed.conclusion_hedges.iter().enumerate() {
+                        self.hedged
+                            .extend(hedges.iter().map(|&hedge| HedgedConclusion {
+                                behaviour: index,
+                                rule: rules.len(),
+                                consequent,
+                                hedge,
+                            }));
+                    }
                     rules.push(parsed.rule.labelled(label, statement.span()));
                 }
                 Err(diagnostic) => self.diagnostics.push(diagnostic),

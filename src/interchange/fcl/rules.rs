@@ -20,9 +20,11 @@ use crate::interchange::build;
 use crate::ir::{Antecedent, Consequent, Variable};
 use crate::source::Span;
 
-/// A parsed rule, and a warning if its `AND`/`OR` mix reads differently elsewhere.
+/// A parsed rule, the hedges of each conclusion (in the order they apply),
+/// and a warning if its `AND`/`OR` mix reads differently elsewhere.
 pub struct ParsedRule {
     pub rule: build::ParsedRule,
+    pub conclusion_hedges: Vec<Vec<Hedge>>,
     pub warning: Option<Diagnostic>,
 }
 
@@ -45,9 +47,14 @@ pub fn parse(
     parser.expect("IF")?;
     let antecedent = parser.disjunction()?;
     parser.expect("THEN")?;
-    let mut consequents = vec![parser.conclusion()?];
-    while parser.eat("AND") || parser.eat_symbol(",") {
-        consequents.push(parser.conclusion()?);
+    let (mut consequents, mut conclusion_hedges) = (Vec::new(), Vec::new());
+    loop {
+        let (consequent, hedges) = parser.conclusion()?;
+        consequents.push(consequent);
+        conclusion_hedges.push(hedges);
+        if !(parser.eat("AND") || parser.eat_symbol(",")) {
+            break;
+        }
     }
     let (mut weight, mut weight_span) = (1.0, Span::default());
     if parser.eat("WITH") {
@@ -75,6 +82,7 @@ pub fn parse(
             weight,
             weight_span,
         },
+        conclusion_hedges,
         warning,
     })
 }
@@ -210,24 +218,21 @@ impl<'a> Parser<'_, 'a> {
             }
             return Ok(inner);
         }
-        let variable = self.next("an input variable")?;
+        let variable = self.next("a variable")?;
         if variable.kind != Kind::Word {
-            return Err(syntax("an input variable", variable));
+            return Err(syntax("a variable", variable));
         }
-        let Some(input) = self.inputs.iter().position(|v| v.name == variable.text) else {
-            return Err(if self.outputs.iter().any(|v| v.name == variable.text) {
-                Problem::FclUnsupported {
-                    construct: "an output variable in a rule's condition".into(),
-                }
-                .at(variable.span)
-            } else {
-                Problem::FclUnknownName {
-                    what: "input variable",
-                    name: variable.text.into(),
-                }
-                .at(variable.span)
-            });
-        };
+        // An output in a condition is the degree its term has from the
+        // rules fired before (fuzzylite's chained engines, as in FLL).
+        let input = self.inputs.iter().position(|v| v.name == variable.text);
+        let output = self.outputs.iter().position(|v| v.name == variable.text);
+        if input.is_none() && output.is_none() {
+            return Err(Problem::FclUnknownName {
+                what: "variable",
+                name: variable.text.into(),
+            }
+            .at(variable.span));
+        }
         self.expect("IS")?;
         let mut hedges = Vec::new();
         let term = loop {
@@ -244,19 +249,24 @@ impl<'a> Parser<'_, 'a> {
         let condition = if term.is("any") {
             // fuzzylite's `any` is 1 whatever the input: an empty conjunction.
             Antecedent::And(Vec::new())
-        } else {
-            let terms = &self.inputs[input].terms;
-            let index = terms
-                .iter()
-                .position(|t| t.name == term.text)
+        } else if let Some(input) = input {
+            let index = last_named(&self.inputs[input].terms, term.text)
                 .ok_or_else(|| unknown_term(variable, term))?;
             Antecedent::Is { input, term: index }
+        } else {
+            let output = output.expect("a variable is an input or an output");
+            let index = last_named(&self.outputs[output].terms, term.text)
+                .ok_or_else(|| unknown_term(variable, term))?;
+            Antecedent::OutputIs {
+                output,
+                term: index,
+            }
         };
         Ok(build::hedged(condition, hedges))
     }
 
-    /// `z IS c`, or `(z IS c)`.
-    fn conclusion(&mut self) -> Result<Consequent, Diagnostic> {
+    /// `z IS [HEDGE...] c`, or in brackets, with its hedges in the order they apply.
+    fn conclusion(&mut self) -> Result<(Consequent, Vec<Hedge>), Diagnostic> {
         let bracketed = self.eat_symbol("(");
         let variable = self.next("an output variable")?;
         let output = self
@@ -271,17 +281,33 @@ impl<'a> Parser<'_, 'a> {
                 .at(variable.span)
             })?;
         self.expect("IS")?;
-        let term = self.next("a term")?;
-        if hedge(&term).is_some() || term.is("any") {
-            return Err(Problem::FclUnsupported {
-                construct: format!("the hedge `{}` in a conclusion", term.text),
+        let mut hedges = Vec::new();
+        let term = loop {
+            let token = self.next("a term")?;
+            match hedge(&token) {
+                None if token.is("any") => {
+                    return Err(Problem::FclUnsupported {
+                        construct: "the hedge `any` in a conclusion".into(),
+                    }
+                    .at(token.span));
+                }
+                None => break token,
+                Some(None) => {
+                    return Err(Problem::FclUnsupported {
+                        construct: "`not` in a conclusion".into(),
+                    }
+                    .at(token.span));
+                }
+                Some(_) if hedges.len() == MAX_DEPTH => {
+                    let limit = MAX_DEPTH;
+                    return Err(Problem::TooManyHedges { limit }.at(token.span));
+                }
+                Some(Some(h)) => hedges.push(h),
             }
-            .at(term.span));
-        }
-        let index = self.outputs[output]
-            .terms
-            .iter()
-            .position(|t| t.name == term.text)
+        };
+        // Written left to right, they apply right to left.
+        hedges.reverse();
+        let index = last_named(&self.outputs[output].terms, term.text)
             .ok_or_else(|| unknown_term(variable, term))?;
         if bracketed {
             let close = self.next("`)`")?;
@@ -289,11 +315,20 @@ impl<'a> Parser<'_, 'a> {
                 return Err(syntax("`)`", close));
             }
         }
-        Ok(Consequent {
-            output,
-            term: index,
-        })
+        Ok((
+            Consequent {
+                output,
+                term: index,
+            },
+            hedges,
+        ))
     }
+}
+
+/// The last term named `name`: a repeated name means the last term, as
+/// pyfuzzylite reads FLL and as jFuzzyLogic's map of terms by name keeps it.
+fn last_named(terms: &[crate::ir::Term], name: &str) -> Option<usize> {
+    terms.iter().rposition(|t| t.name == name)
 }
 
 fn unknown_term(variable: Token, term: Token) -> Diagnostic {

@@ -28,6 +28,7 @@
 use super::lex::{Kind, Token};
 use crate::diagnostic::{Diagnostic, Problem};
 use crate::interchange::fuzzylite_terms::{self, TermError};
+use crate::ir::Term;
 use crate::membership::{Shape, jfuzzylogic_row};
 use crate::source::Span;
 
@@ -255,6 +256,77 @@ fn point_list(definition: &[Token], whole: Span) -> Result<ParsedShape, Diagnost
         shape: Shape::Discrete { points },
         param_spans: spans,
     })
+}
+
+/// jFuzzyLogic's universe of an output without `RANGE`: the smallest and
+/// largest of its terms' own estimates (`Variable.estimateUniverse`, each
+/// `MembershipFunction*.estimateUniverse`): a shape's support where it has
+/// one, a Gaussian's centre +- 4 sigma, a sigmoid's inflection +- 9 / |slope|,
+/// a bell's centre +- 999^(1 / 2 slope) width (where it is 0.001), a
+/// singleton's point. `None` without terms, or with a term no estimate bounds
+/// (a constant, a linear one, fuzzylite's binary, concave and spike).
+pub fn estimated_universe(terms: &[Term]) -> Option<(f64, f64)> {
+    let sigmoid = |inflection: f64, slope: f64| {
+        let reach = 9.0 / slope.abs();
+        (inflection - reach, inflection + reach)
+    };
+    let ordered = |a: f64, b: f64| (a.min(b), a.max(b));
+    let mut universe: Option<(f64, f64)> = None;
+    for term in terms {
+        let (low, high) = match term.shape {
+            Shape::Triangle { a, c, .. } => (a, c),
+            Shape::Trapezoid { a, d, .. } | Shape::PiShape { a, d, .. } => (a, d),
+            Shape::Gaussian { center, sigma } => (center - 4.0 * sigma, center + 4.0 * sigma),
+            Shape::GaussianProduct {
+                center_a,
+                sigma_a,
+                center_b,
+                sigma_b,
+            } => (center_a - 4.0 * sigma_a, center_b + 4.0 * sigma_b),
+            Shape::Bell {
+                center,
+                width,
+                slope,
+            } => {
+                let delta = 999f64.powf(1.0 / (2.0 * slope)) * width;
+                (center - delta, center + delta)
+            }
+            Shape::Sigmoid { slope, inflection } => sigmoid(inflection, slope),
+            Shape::SigmoidDifference {
+                left,
+                rising,
+                falling,
+                right,
+            }
+            | Shape::SigmoidProduct {
+                left,
+                rising,
+                falling,
+                right,
+            } => {
+                let (a, b) = (sigmoid(left, rising), sigmoid(right, falling));
+                (a.0.min(b.0), a.1.max(b.1))
+            }
+            Shape::Cosine { center, width } => (center - width / 2.0, center + width / 2.0),
+            Shape::Singleton { at } => (at, at),
+            Shape::Discrete { ref points } => (points.first()?.0, points.last()?.0),
+            Shape::ZShape { start, end }
+            | Shape::SShape { start, end }
+            | Shape::Rectangle { start, end }
+            | Shape::Ramp { start, end }
+            | Shape::SemiEllipse { start, end }
+            | Shape::Arc { start, end } => ordered(start, end),
+            // fuzzylite's shapes jFuzzyLogic lacks and no support bounds.
+            Shape::Concave { .. }
+            | Shape::Spike { .. }
+            | Shape::Binary { .. }
+            | Shape::Constant { .. }
+            | Shape::Linear { .. } => return None,
+        };
+        let (low, high) = universe.map_or((low, high), |(l, h)| (l.min(low), h.max(high)));
+        universe = Some((low, high));
+    }
+    universe.filter(|(low, high)| low.is_finite() && high.is_finite())
 }
 
 #[cfg(test)]

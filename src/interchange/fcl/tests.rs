@@ -192,14 +192,14 @@ RULEBLOCK r
         vec![
             "E0532", // FUZZIFY before END_VAR
             "E0532", // trian with two parameters
-            "E0534", // the second `a`
+            // the second and third `a` are kept: a rule means the last
             "E0532", // VAR_OUTPUT before END_FUZZIFY
             "E0531", // INT
             "E0532", // range without max
             "E0532", // no END_RULEBLOCK
-            "E0531", // y has no range
+            "E0531", // y has no range, and its constant term bounds no universe
             "E0536", // mixed and/or (a warning)
-            "E0531", // an output in a condition
+            // rule 2 reads the output y's degree: chained rules, read
             "E0533", // x.c
         ],
         "{found:#?}"
