@@ -142,6 +142,8 @@ struct OutputSettings {
     /// Where `ACCU` was set for this output, if anywhere.
     aggregation_from: Option<Span>,
     has_range: bool,
+    /// Whether a term could not be read (reported), and stands in as a constant.
+    unreadable_term: bool,
 }
 
 /// A rule block while it is read; rules wait until every variable is known.
@@ -449,6 +451,7 @@ impl<'a> Importer<'a> {
                 },
                 aggregation_from: None,
                 has_range: false,
+                unreadable_term: false,
             });
         } else {
             self.inputs.push(variable);
@@ -580,11 +583,23 @@ impl<'a> Importer<'a> {
             (Some(first), Some(last)) => Span::new(first.span.start, last.span.end),
             _ => Span::new(statement.span().end, statement.span().end),
         };
-        let Some(parsed) = self.report(shapes::parse(definition, whole, self.inputs.len())) else {
+        let Some(index) = index else {
+            self.report(shapes::parse(definition, whole, self.inputs.len()));
             return;
         };
-        let Some(index) = index else {
-            return;
+        // A term that cannot be read stays as a stand-in, so the rules naming
+        // it add no "unknown term" errors to the one that says why.
+        let parsed = match self.report(shapes::parse(definition, whole, self.inputs.len())) {
+            Some(parsed) => parsed,
+            None => {
+                if output {
+                    self.settings[index].unreadable_term = true;
+                }
+                shapes::ParsedShape {
+                    shape: crate::membership::Shape::Constant { value: 0.0 },
+                    param_spans: Vec::new(),
+                }
+            }
         };
         let variable = if output {
             &mut self.outputs[index]
@@ -654,8 +669,13 @@ impl<'a> Importer<'a> {
         for (variable, settings) in self.outputs.iter_mut().zip(&self.settings) {
             if !settings.has_range {
                 // jFuzzyLogic takes the universe from the terms.
-                match shapes::estimated_universe(&variable.terms) {
+                // (A term that could not be read has been reported, and its
+                // stand-in would estimate nothing of use.)
+                let estimated = shapes::estimated_universe(&variable.terms)
+                    .filter(|_| !settings.unreadable_term);
+                match estimated {
                     Some(universe) => (variable.min, variable.max) = universe,
+                    None if settings.unreadable_term => (variable.min, variable.max) = (0.0, 1.0),
                     None => {
                         self.diagnostics.push(
                             Problem::FclUnsupported {

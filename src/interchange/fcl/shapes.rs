@@ -263,8 +263,8 @@ fn point_list(definition: &[Token], whole: Span) -> Result<ParsedShape, Diagnost
 /// `MembershipFunction*.estimateUniverse`): a shape's support where it has
 /// one, a Gaussian's centre +- 4 sigma, a sigmoid's inflection +- 9 / |slope|,
 /// a bell's centre +- 999^(1 / 2 slope) width (where it is 0.001), a
-/// singleton's point. `None` without terms, or with a term no estimate bounds
-/// (a constant, a linear one, fuzzylite's binary, concave and spike).
+/// singleton's (and a number term's) point. `None` without terms, or with a
+/// term no estimate bounds (a linear one, fuzzylite's binary, concave and spike).
 pub fn estimated_universe(terms: &[Term]) -> Option<(f64, f64)> {
     let sigmoid = |inflection: f64, slope: f64| {
         let reach = 9.0 / slope.abs();
@@ -308,7 +308,8 @@ pub fn estimated_universe(terms: &[Term]) -> Option<(f64, f64)> {
                 (a.0.min(b.0), a.1.max(b.1))
             }
             Shape::Cosine { center, width } => (center - width / 2.0, center + width / 2.0),
-            Shape::Singleton { at } => (at, at),
+            // A number term (`TERM a := 5;`) is a singleton to jFuzzyLogic.
+            Shape::Singleton { at: value } | Shape::Constant { value } => (value, value),
             Shape::Discrete { ref points } => (points.first()?.0, points.last()?.0),
             Shape::ZShape { start, end }
             | Shape::SShape { start, end }
@@ -320,7 +321,6 @@ pub fn estimated_universe(terms: &[Term]) -> Option<(f64, f64)> {
             Shape::Concave { .. }
             | Shape::Spike { .. }
             | Shape::Binary { .. }
-            | Shape::Constant { .. }
             | Shape::Linear { .. } => return None,
         };
         let (low, high) = universe.map_or((low, high), |(l, h)| (l.min(low), h.max(high)));

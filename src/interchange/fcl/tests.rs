@@ -132,7 +132,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
                 "E0531",
                 "bbfm cannot import a disabled variable or rule block yet".into()
             ),
-            ("E0533", "unknown term `Power.LOW`".into()),
+            // The rule naming `LOW` adds nothing: the term stands in.
         ]
     );
 }
@@ -197,7 +197,7 @@ RULEBLOCK r
             "E0531", // INT
             "E0532", // range without max
             "E0532", // no END_RULEBLOCK
-            "E0531", // y has no range, and its constant term bounds no universe
+            // y has no range: its number term gives jFuzzyLogic's universe, [1, 1]
             "E0536", // mixed and/or (a warning)
             // rule 2 reads the output y's degree: chained rules, read
             "E0533", // x.c
@@ -305,4 +305,25 @@ fn a_repeated_rule_label_is_e0534_at_the_repeat() {
         .collect();
     assert_eq!(found, [("E0534", "1")]);
     assert_eq!(diagnostics[0].span.start, text.rfind("RULE 1").unwrap() + 5);
+}
+
+/// jFuzzyLogic's universe of an output without `RANGE`: its terms' spans,
+/// a number term counting as its point; a term that cannot be read adds one
+/// error, not one per rule naming it.
+#[test]
+fn an_output_without_range_takes_its_universe_from_its_terms() {
+    let valves = "VAR_INPUT t : REAL; END_VAR
+VAR_OUTPUT v : REAL; w : REAL; END_VAR
+FUZZIFY t RANGE := (0 .. 1); TERM cold := trian 0 0 1; END_FUZZIFY
+DEFUZZIFY v TERM open := 100; TERM closed := 0; METHOD : COGS; END_DEFUZZIFY
+DEFUZZIFY w TERM low := (1, 0) (2, 1) (3, 0); TERM high := gauss 6 0.5; END_DEFUZZIFY
+RULEBLOCK r RULE 1 : IF t IS cold THEN v IS open, w IS high; END_RULEBLOCK
+";
+    let (controller, diagnostics) = import(valves);
+    assert!(diagnostics.is_empty(), "{diagnostics:?}");
+    let universes: Vec<(f64, f64)> = controller.outputs.iter().map(|o| (o.min, o.max)).collect();
+    assert_eq!(universes, vec![(0.0, 100.0), (1.0, 8.0)]);
+    let broken = valves.replace("TERM open := 100;", "TERM open := FUNCTION t * 2;");
+    let codes: Vec<&str> = errors(&broken).iter().map(|e| e.0).collect();
+    assert_eq!(codes, vec!["E0531"]);
 }
