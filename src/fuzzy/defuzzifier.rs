@@ -150,7 +150,9 @@ pub fn fuzzylite_defuzzify(grid: &[f64], mu: &[f64], method: Defuzzifier) -> f64
 }
 
 /// `fuzzylite_defuzzify` where memberships within `tolerance` of the
-/// maximum count as maximal (fuzzylite C++'s `Op::isEq`).
+/// maximum count as maximal (fuzzylite C++'s `Op::isEq`); with a tolerance
+/// (C++'s comparisons), MeanOfMaximum is C++ 6's and 7's too, the middle of
+/// the first maximal plateau (`first_plateau_middle`).
 pub fn fuzzylite_defuzzify_within(
     grid: &[f64],
     mu: &[f64],
@@ -177,6 +179,7 @@ pub fn fuzzylite_defuzzify_within(
             let nearest = distance.iter().cloned().fold(f64::INFINITY, f64::min);
             mean(grid.iter().zip(&distance).filter(|(_, d)| **d == nearest))
         }
+        Defuzzifier::MeanOfMaximum if tolerance > 0.0 => first_plateau_middle(grid, mu, tolerance),
         Defuzzifier::MeanOfMaximum
         | Defuzzifier::SmallestOfMaximum
         | Defuzzifier::LargestOfMaximum => {
@@ -196,6 +199,32 @@ pub fn fuzzylite_defuzzify_within(
     }
 }
 
+/// fuzzylite C++ 6's and 7's MeanOfMaximum (`MeanOfMaximum.cpp` before
+/// fuzzylite 8): one scan that restarts at every point above the maximum so
+/// far (`Op::isGt`), extends the plateau while the points equal it
+/// (`Op::isEq`) and closes it at the first point below (`Op::isLt`); the
+/// middle of that first plateau. A later plateau of the same height is not
+/// counted, where pyfuzzylite (and C++ 8) take the mean of every maximiser.
+/// NaN for a set that is 0 everywhere, as the other maximum defuzzifiers.
+fn first_plateau_middle(grid: &[f64], mu: &[f64], tolerance: f64) -> f64 {
+    let equal = |a: f64, b: f64| a == b || (a - b).abs() < tolerance;
+    let (mut height, mut low, mut high, mut open) = (-1.0, f64::NAN, f64::NAN, false);
+    for (&x, &y) in grid.iter().zip(mu) {
+        if y > height && !equal(y, height) {
+            (height, low, high, open) = (y, x, x, true);
+        } else if open && equal(y, height) {
+            high = x;
+        } else if y < height && !equal(y, height) {
+            open = false;
+        }
+    }
+    if height > 0.0 {
+        0.5 * (low + high)
+    } else {
+        f64::NAN
+    }
+}
+
 /// The mean of the points' x, NaN for none.
 fn mean<'a, T: 'a>(points: impl Iterator<Item = (&'a f64, T)>) -> f64 {
     let (mut sum, mut count) = (0.0, 0usize);
@@ -209,6 +238,20 @@ fn mean<'a, T: 'a>(points: impl Iterator<Item = (&'a f64, T)>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn with_cpps_comparisons_mean_of_maximum_is_the_first_plateaus_middle() {
+        // Two plateaus of height 1: [1, 2] and [4, 5]; a dip between.
+        let grid = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let mu = [0.2, 1.0, 1.0, 0.5, 1.0, 1.0, 0.0];
+        let method = Defuzzifier::MeanOfMaximum;
+        assert_eq!(fuzzylite_defuzzify_within(&grid, &mu, method, 1e-6), 1.5);
+        assert_eq!(fuzzylite_defuzzify(&grid, &mu, method), 3.0);
+        // Within the tolerance of the maximum counts as on the plateau.
+        let mu = [0.2, 1.0 - 5e-7, 1.0, 0.5, 1.0, 1.0, 0.0];
+        assert_eq!(fuzzylite_defuzzify_within(&grid, &mu, method, 1e-6), 1.5);
+        assert!(fuzzylite_defuzzify_within(&grid, &[0.0; 7], method, 1e-6).is_nan());
+    }
 
     #[test]
     fn an_empty_set_defuzzifies_to_nan() {

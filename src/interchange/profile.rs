@@ -18,23 +18,30 @@
 //!   the same tolerance (`MeanOfMaximum.cpp` and the others); integral
 //!   resolution 100 unless the file gives one
 //!   (`IntegralDefuzzifier::_defaultResolution`), midpoints
-//!   (`x = minimum + (i + 0.5) * dx`).
+//!   (`x = minimum + (i + 0.5) * dx`). A term name a variable repeats
+//!   means the *first* term of the name: C++ resolves a rule's words with
+//!   `Variable::getTerm(name)`, which returns the first match (pyfuzzylite
+//!   the last), in every format it reads, so the rules are pointed there
+//!   (the juggler example's reference data: `tests/integration/conformance.rs`).
 //! - `Matlab` (MATLAB's `evalfis`, Fuzzy Logic Toolbox): an output range is
 //!   sampled at 101 points including both ends (`NumSamplePoints` 101:
 //!   step (max - min) / 100, no midpoints), and an output no rule fires on is
 //!   the middle of its range (evalfis warns "No rules fired ... output set to
 //!   the average of the range").
 //!
+//! C++ 6's and 7's MeanOfMaximum, the middle of the *first* maximal plateau
+//! rather than the mean of every maximiser, comes with the tolerance
+//! (`fuzzy::fuzzylite_defuzzify_within`). Checked against fuzzylite C++ 6.0
+//! itself on every example engine (`tests/integration/fuzzylite_exports.rs`).
+//!
 //! Differences between fuzzylite C++ and pyfuzzylite 8 this module does not
-//! model (the engine keeps pyfuzzylite's behaviour there): C++'s
-//! MeanOfMaximum is the middle of the *first* maximal plateau, not the mean
-//! of every maximal point; C++ Smallest/LargestOfMaximum and Bisector
+//! model (the engine keeps pyfuzzylite's behaviour there): C++ Smallest/LargestOfMaximum and Bisector
 //! compare with `Op::isGt`/`isLt` along the scan; C++ 6's WeightedAverage
 //! sums every activation separately where pyfuzzylite 8 (and C++ 7) first
 //! groups them per term with the aggregation; C++ `lock-previous` keeps the
 //! last finite value only.
 
-use crate::ir::{Controller, Fusion};
+use crate::ir::{Antecedent, Controller, Fusion, Variable};
 
 /// fuzzylite C++'s `fuzzylite::macheps`.
 pub const FUZZYLITE_MACHEPS: f64 = 1e-6;
@@ -78,6 +85,13 @@ pub fn apply(profile: Profile, controller: &mut Controller) {
     let Fusion::Aggregate { outputs, .. } = &mut controller.fusion else {
         return;
     };
+    if profile == Profile::Fuzzylite {
+        first_of_repeated_names(
+            &controller.inputs,
+            &controller.outputs,
+            &mut controller.behaviours,
+        );
+    }
     for (setting, variable) in outputs.iter_mut().zip(&mut controller.outputs) {
         let (threshold, tolerance) = match profile {
             Profile::Fuzzylite => (Some(FUZZYLITE_MACHEPS), FUZZYLITE_MACHEPS),
@@ -106,6 +120,45 @@ pub fn apply(profile: Profile, controller: &mut Controller) {
                 variable.midpoints = None;
                 variable.step = Some(span / MATLAB_STEPS as f64);
             }
+        }
+    }
+}
+
+/// Points every rule's term at the first term of its name, as C++ reads a
+/// repeated name.
+fn first_of_repeated_names(
+    inputs: &[Variable],
+    outputs: &[Variable],
+    behaviours: &mut [crate::ir::Behaviour],
+) {
+    let first = |variable: &Variable, term: usize| {
+        let Some(name) = variable.terms.get(term).map(|t| &t.name) else {
+            return term;
+        };
+        variable
+            .terms
+            .iter()
+            .position(|t| &t.name == name)
+            .unwrap_or(term)
+    };
+    fn visit(antecedent: &mut Antecedent, map: &mut dyn FnMut(bool, usize, usize) -> usize) {
+        match antecedent {
+            Antecedent::Is { input, term } => *term = map(false, *input, *term),
+            Antecedent::OutputIs { output, term } => *term = map(true, *output, *term),
+            Antecedent::Not(inner) | Antecedent::Hedged(_, inner) => visit(inner, map),
+            Antecedent::And(parts) | Antecedent::Or(parts) => {
+                parts.iter_mut().for_each(|p| visit(p, map));
+            }
+        }
+    }
+    let mut map = |output: bool, variable: usize, term: usize| {
+        let variables = if output { outputs } else { inputs };
+        variables.get(variable).map_or(term, |v| first(v, term))
+    };
+    for rule in behaviours.iter_mut().flat_map(|b| b.rules.iter_mut()) {
+        visit(&mut rule.antecedent, &mut map);
+        for consequent in &mut rule.consequents {
+            consequent.term = map(true, consequent.output, consequent.term);
         }
     }
 }

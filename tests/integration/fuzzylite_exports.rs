@@ -424,3 +424,94 @@ fn fuzzylite_reads_the_dialect_fixtures_as_bbfm_does() {
     let _ = std::fs::remove_dir_all(&out);
     assert_eq!(compared, 2);
 }
+
+/// Engines whose `--profile fuzzylite` numbers differ from fuzzylite C++
+/// 6.0's, with why (the differences `interchange::profile` lists as not
+/// modelled); every other engine must agree within 1e-6 on every row.
+const CPP_DIFFERS: &[(&str, &str)] = &[
+    (
+        "takagi_sugeno/octave/sugeno_tip_calculator.fll",
+        "22 rows of its third output off by about 2e-6, not explained yet (C++ 6's WeightedAverage sums the activations ungrouped, a candidate)",
+    ),
+    (
+        "tsukamoto/tsukamoto.fll",
+        "fuzzylite C++ 6.0's Tsukamoto evaluation of its monotonic terms differs on every row (it gives 0.994 where the Sigmoid term's inverse at degree 0 is infinite), not modelled",
+    ),
+];
+
+/// `--profile fuzzylite` against fuzzylite C++ itself: Debian's fuzzylite
+/// 6.0 evaluates each example engine on its reference inputs (`fuzzylite
+/// -of fld -d`), and bbfm's engine under the profile must give the same.
+#[test]
+fn the_fuzzylite_profile_gives_fuzzylite_cpps_numbers() {
+    let Some((dir, found)) = engines("the fuzzylite profile against fuzzylite C++") else {
+        return;
+    };
+    if !fuzzylite_command() {
+        return;
+    }
+    let out = std::env::temp_dir().join(format!("bbfm-fuzzylite-cpp-{}", std::process::id()));
+    std::fs::create_dir_all(&out).expect("a temporary folder");
+    let (mut agreeing, mut differing, mut skipped) = (Vec::new(), Vec::new(), 0);
+    println!("{:<48} {:>6} {:>6}  note", "engine", "rows", "off");
+    for fll in &found {
+        let engine = name(&dir, fll);
+        let text = std::fs::read_to_string(fll).expect("readable engine");
+        let mut analysis = analyse_as(&SourceFile::new(engine.clone(), text), Format::Fll);
+        if analysis.diagnostics.iter().any(|d| d.is_error()) {
+            skipped += 1;
+            println!("{engine:<48} {:>6} {:>6}  not read by bbfm", "-", "-");
+            continue;
+        }
+        bbfm::interchange::profile::apply(
+            bbfm::interchange::profile::Profile::Fuzzylite,
+            &mut analysis.controller,
+        );
+        let controller = &analysis.controller;
+        let inputs = controller.inputs.len();
+        let asked: Vec<Vec<f64>> = reference_rows(fll, false, inputs)
+            .into_iter()
+            .map(|(_, v)| v[..inputs].to_vec())
+            .collect();
+        let expected = cpp_outputs(fll, &asked, &out);
+        let mut bbfm_engine = Engine::new(bbfm::compile::compile(controller));
+        let (mut off, mut first) = (0, None);
+        for (row, cpp) in asked.iter().zip(&expected) {
+            let decided = bbfm_engine
+                .decide(row)
+                .map(|d| d.to_vec())
+                .unwrap_or_default();
+            if !agrees(&decided, &cpp[inputs..]) {
+                off += 1;
+                first.get_or_insert_with(|| {
+                    format!("{row:?}: bbfm {decided:?}, C++ {:?}", &cpp[inputs..])
+                });
+            }
+        }
+        println!(
+            "{engine:<48} {:>6} {off:>6}  {}",
+            asked.len(),
+            first.unwrap_or_default()
+        );
+        if off == 0 {
+            agreeing.push(engine);
+        } else {
+            differing.push(engine);
+        }
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    println!(
+        "--profile fuzzylite agrees with fuzzylite C++ 6.0 on {} engines, differs on {}, {skipped} not read",
+        agreeing.len(),
+        differing.len()
+    );
+    let unexplained: Vec<&String> = differing
+        .iter()
+        .filter(|e| !CPP_DIFFERS.iter().any(|(d, _)| d == e))
+        .collect();
+    assert!(unexplained.is_empty(), "{unexplained:#?}");
+    assert!(
+        agreeing.iter().any(|e| e.ends_with("juggler.fll")),
+        "juggler"
+    );
+}
