@@ -108,6 +108,10 @@ use lex::{Kind, Statement, Token};
 use names::Method;
 use settings::syntax;
 
+/// How a file of several function blocks is refused: which block is read,
+/// and what to do with the others.
+const SECOND_BLOCK: &str = "a second `FUNCTION_BLOCK` in one file (bbfm reads the first block only; put each block in a file of its own to read it)";
+
 /// The output resolution: pyfuzzylite's default, as for FLL.
 pub const DEFAULT_RESOLUTION: usize = super::fll::DEFAULT_RESOLUTION;
 
@@ -198,7 +202,7 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
         if importer.ended {
             let head = statement.head();
             let construct = if head.is("FUNCTION_BLOCK") {
-                "a second `FUNCTION_BLOCK`".to_string()
+                SECOND_BLOCK.to_string()
             } else {
                 format!("`{}` after `END_FUNCTION_BLOCK`", head.text)
             };
@@ -253,7 +257,7 @@ impl<'a> Importer<'a> {
         if head.is("FUNCTION_BLOCK") {
             self.function_blocks += 1;
             if self.function_blocks > 1 {
-                self.unsupported("a second `FUNCTION_BLOCK`".into(), head.span);
+                self.unsupported(SECOND_BLOCK.into(), head.span);
             }
             return;
         }

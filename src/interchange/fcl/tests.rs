@@ -327,3 +327,19 @@ RULEBLOCK r RULE 1 : IF t IS cold THEN v IS open, w IS high; END_RULEBLOCK
     let codes: Vec<&str> = errors(&broken).iter().map(|e| e.0).collect();
     assert_eq!(codes, vec!["E0531"]);
 }
+
+/// Two function blocks in one file (one of jFuzzyLogic's own files has
+/// them): the first is read, and the error at the second says how to read it.
+#[test]
+fn a_second_function_block_says_how_to_read_it() {
+    let second = DIMMER.replace("FUNCTION_BLOCK SimpleDimmer", "FUNCTION_BLOCK Other");
+    let (controller, diagnostics) = import(&format!("{DIMMER}\n{second}"));
+    assert_eq!(controller.inputs.len(), 1);
+    let messages: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
+    assert_eq!(
+        messages,
+        vec![
+            "bbfm cannot import a second `FUNCTION_BLOCK` in one file (bbfm reads the first block only; put each block in a file of its own to read it) yet"
+        ]
+    );
+}
