@@ -19,6 +19,7 @@ mod fixtures;
 mod fll_export;
 mod fmt;
 mod fuzzylite_examples;
+mod fuzzylite_exports;
 mod lint;
 mod lsp;
 mod memory;

@@ -3,9 +3,9 @@
 use super::shapes::{self, MfError};
 use super::text::{self, Piece, Section};
 use super::{Declared, Importer, duplicate, unsupported};
-use crate::diagnostic::{Diagnostic, Problem};
+use crate::diagnostic::{Diagnostic, Problem, Severity};
 use crate::ir::{Term, Variable};
-use crate::membership::Shape;
+use crate::membership::{Shape, fis_row, infinity_allowed};
 use crate::source::Span;
 
 impl<'a> Importer<'a> {
@@ -79,6 +79,15 @@ impl<'a> Importer<'a> {
                     Err(errors) => self.diagnostics.extend(errors.iter().cloned()),
                 }
             }
+            // fuzzylite's reader takes `Enabled=` (1 or 0) on a variable.
+            "Enabled" => match text::number(value) {
+                Ok(1.0) => {}
+                Ok(_) => {
+                    let construct = format!("a disabled variable (`Enabled={}`)", value.text);
+                    self.diagnostics.push(unsupported(construct, value.span));
+                }
+                Err(e) => self.diagnostics.push(e),
+            },
             "NumMFs" => {
                 self.diagnostics
                     .extend(repeated(declared.num_mfs.is_some()));
@@ -93,8 +102,11 @@ impl<'a> Importer<'a> {
                 let (term, kind) = self.term(value);
                 declared.kinds.push(kind);
                 if name_clash(&term, &variable.terms) {
-                    let what = format!("the membership function name `{}`", term.name);
-                    self.diagnostics.push(duplicate(what, term.span));
+                    self.diagnostics.push(repeated_name(
+                        &term,
+                        &variable.name,
+                        variable.terms.len() + 1,
+                    ));
                 }
                 variable.terms.push(term);
             }
@@ -123,7 +135,21 @@ impl<'a> Importer<'a> {
                 return (stand_in("", value.span), value);
             }
         };
+        let mut parameters = parameters;
+        if let Some(arity) = shapes::arity(kind.text).filter(|&n| parameters.len() > n) {
+            let dropped: Vec<(f64, Span)> = parameters
+                .split_off(arity)
+                .iter()
+                .map(|p| (p.0, p.1.span))
+                .collect();
+            self.diagnostics
+                .extend(padding_warning(kind.text, arity, &dropped));
+        }
         let values: Vec<f64> = parameters.iter().map(|p| p.0).collect();
+        if let Some(errors) = misplaced_infinities(kind.text, &parameters) {
+            self.diagnostics.extend(errors);
+            return (stand_in(name.text, name.span), kind);
+        }
         let construct = match shapes::shape(kind.text, &values) {
             Ok(shape) => {
                 let written = shapes::written_position(kind.text, values.len());
@@ -148,9 +174,14 @@ impl<'a> Importer<'a> {
                 return (stand_in(name.text, name.span), kind);
             }
             Err(MfError::Unknown) => format!(
-                "the membership function `{}` (not one of MATLAB's built-in functions)",
+                "the membership function `{}` (neither one of MATLAB's built-in functions nor one of fuzzylite's)",
                 kind.text
             ),
+            Err(MfError::Pairs) => {
+                let expected = "points `x1 y1 x2 y2 ...`, an even number of values";
+                self.diagnostics.push(list.expected(expected));
+                return (stand_in(name.text, name.span), kind);
+            }
             Err(MfError::EmptyLinear) => {
                 let expected = "one coefficient per input, then the constant";
                 self.diagnostics.push(list.expected(expected));
@@ -165,19 +196,79 @@ impl<'a> Importer<'a> {
     }
 }
 
+/// An infinite value anywhere but where the shape allows one (binary's
+/// direction): each as an error.
+fn misplaced_infinities(kind: &str, parameters: &[(f64, Piece)]) -> Option<Vec<Diagnostic>> {
+    let shape = fis_row(kind).map(|(row, _)| row.bbfm);
+    let positions = shapes::written_position(kind, parameters.len());
+    let errors: Vec<Diagnostic> = positions
+        .iter()
+        .enumerate()
+        .filter_map(|(index, &written)| {
+            let (value, piece) = parameters.get(written)?;
+            let allowed = shape.is_some_and(|s| infinity_allowed(s, index));
+            (value.is_infinite() && !allowed).then(|| Problem::NotFinite.at(piece.span))
+        })
+        .collect();
+    (!errors.is_empty()).then_some(errors)
+}
+
+/// Older MATLAB versions pad every parameter vector with zeros to the
+/// longest of the file (`'trimf',[a b c 0]`); readfis takes the first
+/// `arity` values, and so does bbfm. The warning for the `dropped` values
+/// (each with its place), if one is not zero: then the file meant something else.
+pub(super) fn padding_warning(
+    kind: &str,
+    arity: usize,
+    dropped: &[(f64, Span)],
+) -> Option<Diagnostic> {
+    let nonzero: Vec<&(f64, Span)> = dropped.iter().filter(|p| p.0 != 0.0).collect();
+    let (first, last) = (nonzero.first()?, nonzero.last()?);
+    let values: Vec<String> = nonzero.iter().map(|p| p.0.to_string()).collect();
+    let mut warning = Problem::FisIrregular {
+        construct: format!(
+            "`{kind}` takes {arity} parameters, and the value{} {} past them {} not zero",
+            if values.len() == 1 { "" } else { "s" },
+            values.join(" "),
+            if values.len() == 1 { "is" } else { "are" },
+        ),
+        tool: "MATLAB's readfis does".into(),
+        reading: format!(
+            "readfis takes the first {arity} values and drops the rest (older MATLAB versions pad every vector with zeros); write only the {arity} values `{kind}` takes"
+        ),
+    }
+    .at(Span::new(first.1.start, last.1.end));
+    warning.severity = Severity::Warning;
+    Some(warning)
+}
+
 /// `'name':'kind',[params]`: the name, the kind, each parameter and the list.
 type Parts<'a> = (Piece<'a>, Piece<'a>, Vec<(f64, Piece<'a>)>, Piece<'a>);
 
 fn membership_function(value: Piece<'_>) -> Result<Parts<'_>, Vec<Diagnostic>> {
     let (name, rest) = up_to(value, ':').map_err(|e| vec![e])?;
     let (kind, list) = up_to(rest, ',').map_err(|e| vec![e])?;
-    let parameters = text::vector(list)?;
+    if kind.text == "function" {
+        // Its "parameters" are a formula, not numbers: one error, not one per word.
+        let construct = "fuzzylite's `function` term (a formula over the inputs)".to_string();
+        return Err(vec![unsupported(construct, kind.span)]);
+    }
+    let parameters = text::vector_with_infinities(list)?;
     Ok((name, kind, parameters, list))
 }
 
 /// A name (quoted or bare) and what follows `separator` after it.
 fn up_to(piece: Piece, separator: char) -> Result<(Piece, Piece), Diagnostic> {
     let shape = "a membership function `'name':'type',[parameters]`";
+    // fuzzylite 6 writes `'binarymf,[...]` without the closing quote, and
+    // its reader drops every quote: read the name as bare after the open one.
+    let unclosed = piece.text.starts_with('\'')
+        && piece.text[1..]
+            .find('\'')
+            .is_none_or(|close| piece.text[1..1 + close].contains(separator));
+    if unclosed {
+        return up_to(piece.slice(1..piece.text.len()), separator);
+    }
     let (name, rest) = if piece.text.starts_with('\'') {
         let close = piece.text[1..]
             .find('\'')
@@ -201,6 +292,25 @@ fn up_to(piece: Piece, separator: char) -> Result<(Piece, Piece), Diagnostic> {
         )),
         _ => Err(piece.expected(shape)),
     }
+}
+
+/// MATLAB and fuzzylite accept a membership function name twice: a rule
+/// names MFs by number, so each rule means the one it numbers (bbfm's rule
+/// text cannot say which, so `bbfm import` refuses such a file by name).
+fn repeated_name(term: &Term, variable: &str, number: usize) -> Diagnostic {
+    let mut warning = Problem::FisIrregular {
+        construct: format!(
+            "the membership function name `{}` of `{variable}` is given twice",
+            term.name
+        ),
+        tool: "MATLAB and fuzzylite do".into(),
+        reading: format!(
+            "FIS rules name membership functions by number: a rule's `{number}` means this one (MF{number}) whatever its name; rename one to write the engine as a rule file"
+        ),
+    }
+    .at(term.span);
+    warning.severity = Severity::Warning;
+    warning
 }
 
 /// Whether a term of `terms` has `term`'s name.
