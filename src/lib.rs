@@ -15,6 +15,7 @@ pub mod engine;
 pub mod export;
 pub mod frontend;
 pub mod fuzzy;
+pub mod inspect;
 pub mod interchange;
 pub mod ir;
 pub mod lint;

@@ -47,6 +47,7 @@ mod check;
 mod compare;
 mod controllers;
 mod default_job;
+mod diff;
 mod dump;
 mod errors;
 mod eval;
@@ -109,6 +110,8 @@ enum Command {
     Import(import::ImportArgs),
     /// Tune a rule file's `param`s for a set of worlds with CMA-ES; writes the tuned file and a report.
     Tune(tune::TuneArgs),
+    /// Where two controllers' decisions differ (exit 0 equal within the tolerance, 1 not).
+    Diff(diff::DiffArgs),
     /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
     #[command(subcommand)]
     Worlds(worlds::WorldsCommand),
@@ -141,6 +144,7 @@ pub fn main() -> ExitCode {
         Some(Command::Export(args)) => export::run(&args),
         Some(Command::Import(args)) => import::run(&args),
         Some(Command::Tune(args)) => tune::run(&args),
+        Some(Command::Diff(args)) => diff::run(&args),
         Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)

@@ -74,6 +74,10 @@ const MAY_IMPORT: &[(&str, &[&str])] = &[
     ("worlds", &["sim", "rng"]),
     ("baseline", &["sim"]),
     (
+        "inspect",
+        &["compile", "engine", "fuzzy", "membership", "rng", "sim"],
+    ),
+    (
         "tune",
         &[
             "frontend",

@@ -8,6 +8,7 @@ mod common;
 mod compare;
 mod conformance;
 mod defuzzifiers;
+mod diff;
 mod error_codes;
 mod export_c;
 mod fast_path;
