@@ -2,7 +2,7 @@
 //! controllers' decisions differ; exit 0 when equal within the tolerance, 1
 //! when not, so it can guard a rule edit in CI.
 
-use super::files::{format_value, load, read_source, report};
+use super::files::{format_value, load, parse_tolerance, read_source, report};
 use super::table_input::Layout;
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::compile::Tables;
@@ -28,18 +28,11 @@ pub struct DiffArgs {
     #[arg(long, value_name = "INPUTS.csv")]
     csv: Option<PathBuf>,
     /// Decisions closer than this are equal.
-    #[arg(long, value_name = "T", default_value_t = 1e-9, value_parser = non_negative)]
+    #[arg(long, value_name = "T", default_value_t = 1e-9, value_parser = parse_tolerance)]
     tolerance: f64,
     /// How many cells (regions) to list per output.
     #[arg(long, value_name = "N", default_value_t = 8)]
     cells: usize,
-}
-
-fn non_negative(text: &str) -> Result<f64, String> {
-    match text.parse::<f64>() {
-        Ok(v) if v >= 0.0 => Ok(v),
-        _ => Err(format!("`{text}` is not a number of at least 0")),
-    }
 }
 
 pub fn run(args: &DiffArgs) -> u8 {

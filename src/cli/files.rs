@@ -82,6 +82,14 @@ pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
     }
 }
 
+/// `--tolerance T`: a number of at least 0.
+pub fn parse_tolerance(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v >= 0.0 => Ok(v),
+        _ => Err(format!("`{text}` is not a number of at least 0")),
+    }
+}
+
 /// `--profile NAME`: another tool's conventions for an imported engine.
 pub fn parse_profile(name: &str) -> Result<Profile, String> {
     Profile::from_name(name)

@@ -57,6 +57,7 @@ mod import;
 mod lint;
 mod sim;
 mod table_input;
+mod test_cases;
 mod tune;
 mod worlds;
 
@@ -112,6 +113,8 @@ enum Command {
     Tune(tune::TuneArgs),
     /// Where two controllers' decisions differ (exit 0 equal within the tolerance, 1 not).
     Diff(diff::DiffArgs),
+    /// Decide the golden cases beside each file (NAME.cases.csv) again; exit 1 on a change, --update writes them.
+    Test(test_cases::TestArgs),
     /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
     #[command(subcommand)]
     Worlds(worlds::WorldsCommand),
@@ -145,6 +148,7 @@ pub fn main() -> ExitCode {
         Some(Command::Import(args)) => import::run(&args),
         Some(Command::Tune(args)) => tune::run(&args),
         Some(Command::Diff(args)) => diff::run(&args),
+        Some(Command::Test(args)) => test_cases::run(&args),
         Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)

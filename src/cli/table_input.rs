@@ -43,7 +43,7 @@ impl Layout {
 }
 
 /// A field of a line and where it is.
-fn fields(file: &SourceFile, line: usize, layout: Layout) -> Vec<(&str, Span)> {
+pub(super) fn fields(file: &SourceFile, line: usize, layout: Layout) -> Vec<(&str, Span)> {
     let range = file.line_range(line);
     let text = &file.text[range.clone()];
     let mut out = Vec::new();
@@ -71,7 +71,7 @@ fn fields(file: &SourceFile, line: usize, layout: Layout) -> Vec<(&str, Span)> {
     out
 }
 
-fn is_blank_or_comment(file: &SourceFile, line: usize) -> bool {
+pub(super) fn is_blank_or_comment(file: &SourceFile, line: usize) -> bool {
     let text = file.text[file.line_range(line)].trim();
     text.is_empty() || text.starts_with('#')
 }

@@ -192,9 +192,10 @@ pub fn compare(
         }
     }
     let fired_at = |engine: &mut Engine, rules: &[Vec<RuleText>], values: &[f64]| {
+        let priority = engine.tables().priority.clone();
         engine
             .decide_traced(values)
-            .map(|trace| rules::fired(rules, &trace))
+            .map(|trace| rules::fired(rules, &trace, &priority))
             .unwrap_or_default()
     };
     let reachable = cells::dominant_terms(&old, points);

@@ -11,5 +11,6 @@
 pub mod cases;
 pub mod cells;
 pub mod diff;
+pub mod plot;
 pub mod rules;
 pub mod space;

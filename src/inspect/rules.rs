@@ -143,9 +143,17 @@ pub struct Fired {
 /// Rules firing at least this strongly are listed as having fired.
 pub const FIRED_AT_LEAST: f64 = 1e-3;
 
-/// The rules of `trace` that fired at least `FIRED_AT_LEAST`, strongest
-/// first (file order among equals).
-pub fn fired(rules: &[Vec<RuleText>], trace: &Trace) -> Vec<Fired> {
+/// The rules of `trace` that fired at least `FIRED_AT_LEAST`, behaviour by
+/// behaviour in `priority` order (the fusion's; others after, and inactive
+/// behaviours' rules after the active ones'), strongest
+/// first within one (file order among equals).
+pub fn fired(rules: &[Vec<RuleText>], trace: &Trace, priority: &[usize]) -> Vec<Fired> {
+    let rank = |name: &str| {
+        priority
+            .iter()
+            .position(|&b| trace.behaviours.get(b).is_some_and(|t| t.name == name))
+            .unwrap_or(usize::MAX)
+    };
     let mut found: Vec<Fired> = trace
         .behaviours
         .iter()
@@ -163,7 +171,11 @@ pub fn fired(rules: &[Vec<RuleText>], trace: &Trace) -> Vec<Fired> {
                 })
         })
         .collect();
-    found.sort_by(|a, b| b.strength.total_cmp(&a.strength));
+    found.sort_by(|a, b| {
+        (!a.active, rank(&a.rule.behaviour))
+            .cmp(&(!b.active, rank(&b.rule.behaviour)))
+            .then(b.strength.total_cmp(&a.strength))
+    });
     found
 }
 

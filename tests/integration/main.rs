@@ -17,6 +17,7 @@ mod fis;
 mod fixtures;
 mod fll_export;
 mod fuzzylite_examples;
+mod golden;
 mod lint;
 mod memory;
 mod properties;
