@@ -33,6 +33,17 @@ pub struct DiffArgs {
     /// How many cells (regions) to list per output.
     #[arg(long, value_name = "N", default_value_t = 8)]
     cells: usize,
+    /// Draw NEW - OLD of the first differing output (or --output) over two inputs
+    /// (--x, --y; default: two its largest cell names), the others held at the
+    /// largest difference's input; `.svg` or `.png`.
+    #[arg(long, value_name = "OUT.svg|png")]
+    plot: Option<PathBuf>,
+    #[arg(long, value_name = "VAR", requires = "plot")]
+    x: Option<String>,
+    #[arg(long, value_name = "VAR", requires = "plot")]
+    y: Option<String>,
+    #[arg(long, value_name = "OUT", requires = "plot")]
+    output: Option<String>,
 }
 
 pub fn run(args: &DiffArgs) -> u8 {
@@ -47,7 +58,7 @@ pub fn run(args: &DiffArgs) -> u8 {
         },
         None => space::grid(&old, args.grid as usize),
     };
-    let diff = match compare(old.clone(), new, &points, args.tolerance) {
+    let diff = match compare(old.clone(), new.clone(), &points, args.tolerance) {
         Ok(diff) => diff,
         Err(mismatch) => {
             fail!(
@@ -59,7 +70,126 @@ pub fn run(args: &DiffArgs) -> u8 {
         }
     };
     out!("{}", describe(&old, &diff, &sampling, args));
+    if let Some(path) = &args.plot {
+        let code = plot_difference(&old, &new, &diff, args, path);
+        if code != OK {
+            return code;
+        }
+    }
     if diff.equal() { OK } else { INPUT_ERRORS }
+}
+
+/// `--plot`: NEW - OLD of one output over two inputs, the others held at
+/// the largest difference's input (or the middle of the universes).
+fn plot_difference(
+    old: &Arc<Tables>,
+    new: &Arc<Tables>,
+    diff: &Diff,
+    args: &DiffArgs,
+    path: &std::path::Path,
+) -> u8 {
+    let format = match super::plot::format_of(path) {
+        Ok(format) => format,
+        Err(code) => return code,
+    };
+    let chosen = match &args.output {
+        Some(name) => diff.outputs.iter().find(|o| &o.name == name),
+        None => diff
+            .outputs
+            .iter()
+            .find(|o| o.differing > 0)
+            .or(diff.outputs.first()),
+    };
+    let Some(chosen) = chosen else {
+        fail!(
+            "`--output {}` is not an output both controllers have",
+            args.output.as_deref().unwrap_or("")
+        );
+        return USAGE;
+    };
+    let named = |name: &Option<String>| -> Result<Option<usize>, u8> {
+        match name {
+            None => Ok(None),
+            Some(n) => match old.inputs.iter().position(|i| &i.name == n) {
+                Some(i) => Ok(Some(i)),
+                None => {
+                    fail!("`{n}` is not an input of the controllers");
+                    Err(USAGE)
+                }
+            },
+        }
+    };
+    let (x, y) = match (named(&args.x), named(&args.y)) {
+        (Ok(x), Ok(y)) => (x, y),
+        (Err(code), _) | (_, Err(code)) => return code,
+    };
+    // By default the inputs the largest cell names, then the first ones.
+    let mut axes: Vec<usize> = x.into_iter().chain(y).collect();
+    let suggested = chosen
+        .cells
+        .first()
+        .map(|c| {
+            c.terms
+                .iter()
+                .enumerate()
+                .filter(|(_, t)| t.is_some())
+                .map(|(i, _)| i)
+                .collect::<Vec<_>>()
+        })
+        .unwrap_or_default();
+    for i in suggested.into_iter().chain(0..old.inputs.len()) {
+        if axes.len() < 2 && !axes.contains(&i) {
+            axes.push(i);
+        }
+    }
+    if axes.len() < 2 || axes[0] == axes[1] {
+        fail!("a difference surface needs two different inputs");
+        return USAGE;
+    }
+    let held: Vec<f64> = match &chosen.largest {
+        Some(largest) => largest.at.clone(),
+        None => old.inputs.iter().map(|i| (i.min + i.max) / 2.0).collect(),
+    };
+    let (o, n) = (
+        old.outputs
+            .iter()
+            .position(|x| x.name == chosen.name)
+            .unwrap_or(0),
+        new.outputs
+            .iter()
+            .position(|x| x.name == chosen.name)
+            .unwrap_or(0),
+    );
+    let map: Vec<usize> = old
+        .inputs
+        .iter()
+        .map(|i| {
+            new.inputs
+                .iter()
+                .position(|j| j.name == i.name)
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut old_engine = crate::engine::Engine::new(old.clone());
+    let mut new_engine = crate::engine::Engine::new(new.clone());
+    let mut reordered = vec![0.0; map.len()];
+    let request = crate::inspect::plot::surface::Request {
+        x: axes[0],
+        y: axes[1],
+        output: o,
+        held: &held,
+        points: 81,
+    };
+    let what = format!("{} in NEW - in OLD", chosen.name);
+    let surface = crate::inspect::plot::surface::Surface::sample(old, &request, &what, |point| {
+        for (i, &k) in map.iter().enumerate() {
+            reordered[k] = point[i];
+        }
+        let a = old_engine.decide(point).map_or(f64::NAN, |d| d[o]);
+        let b = new_engine.decide(&reordered).map_or(f64::NAN, |d| d[n]);
+        b - a
+    });
+    super::plot::write_picture(&surface, path, format)
 }
 
 /// The rows of an input CSV in `tables`' input order.

@@ -6,6 +6,7 @@ use super::table_input::Layout;
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
 use crate::fuzzy::{Combine, Vocabulary};
+
 use crate::interchange::profile::Profile;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -32,6 +33,10 @@ pub struct EvalArgs {
     /// An imported engine under another tool's conventions: fuzzylite (C++), pyfuzzylite, matlab.
     #[arg(long, value_name = "TOOL", value_parser = parse_profile)]
     profile: Option<Profile>,
+    /// Draw the decision (the fusion viewer): per behaviour its fired rules' clipped sets and
+    /// its aggregated set, the lexicographic stages, the chosen value; `.svg` or `.png`.
+    #[arg(long, value_name = "OUT.svg|png", conflicts_with = "csv")]
+    plot: Option<PathBuf>,
 }
 
 pub fn run(args: &EvalArgs) -> u8 {
@@ -48,42 +53,14 @@ pub fn run(args: &EvalArgs) -> u8 {
 
 /// The input vector from `--set` arguments, or a usage error.
 fn inputs_from_sets(engine: &Engine, sets: &[String]) -> Result<Vec<f64>, String> {
-    let names: Vec<&str> = engine
+    let values = super::sets::parse_sets(engine.tables(), sets)?;
+    let missing: Vec<&str> = engine
         .tables()
         .inputs
         .iter()
-        .map(|i| i.name.as_str())
-        .collect();
-    let mut values = vec![None; names.len()];
-    for set in sets {
-        let Some((name, text)) = set.split_once('=') else {
-            return Err(format!("`--set {set}` is not NAME=VALUE"));
-        };
-        let (name, text) = (name.trim(), text.trim());
-        let Some(index) = names.iter().position(|n| *n == name) else {
-            let hint = match crate::suggest::closest(name, names.iter().copied()) {
-                Some(near) => format!("did you mean `{near}`?"),
-                None => format!("the inputs are {}", names.join(", ")),
-            };
-            return Err(format!(
-                "`{name}` is not an input of the controller; {hint}"
-            ));
-        };
-        let value: f64 = text
-            .parse()
-            .map_err(|_| format!("`{text}` is not a number (in `--set {set}`)"))?;
-        if value.is_nan() {
-            return Err(format!("input `{name}` is NaN; give a number"));
-        }
-        if values[index].replace(value).is_some() {
-            return Err(format!("`{name}` is set more than once"));
-        }
-    }
-    let missing: Vec<&str> = names
-        .iter()
         .zip(&values)
         .filter(|(_, v)| v.is_none())
-        .map(|(n, _)| *n)
+        .map(|(i, _)| i.name.as_str())
         .collect();
     if !missing.is_empty() {
         return Err(format!(
@@ -114,6 +91,23 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
             return INPUT_ERRORS;
         }
     };
+    if !args.trace {
+        let given: Vec<Option<f64>> = inputs.iter().map(|&v| Some(v)).collect();
+        if let Some(notice) = super::sets::clamping_notice(engine.tables(), &given) {
+            errln!("{notice}");
+        }
+    }
+    if let Some(path) = &args.plot {
+        let format = match super::plot::format_of(path) {
+            Ok(format) => format,
+            Err(code) => return code,
+        };
+        let view = crate::inspect::plot::fusion::FusionView::new(engine.tables(), &trace);
+        let code = super::plot::write_picture(&view, path, format);
+        if code != OK {
+            return code;
+        }
+    }
     if args.json {
         let outputs: serde_json::Map<String, serde_json::Value> = trace
             .outputs
@@ -130,7 +124,7 @@ fn run_one(engine: &mut Engine, args: &EvalArgs) -> u8 {
         );
     } else {
         if args.trace {
-            out!("{}", describe(&trace));
+            out!("{}", describe(engine.tables(), &trace));
         }
         for output in &trace.outputs {
             outln!("{} = {}", output.name, format_value(output.value));
@@ -152,7 +146,7 @@ fn told_apart(a: f64, b: f64) -> (String, String) {
     }
 }
 
-fn describe(trace: &Trace) -> String {
+fn describe(tables: &crate::compile::Tables, trace: &Trace) -> String {
     let mut out = String::from("inputs:\n");
     for input in &trace.inputs {
         let note = if input.clamped {
@@ -243,12 +237,19 @@ fn describe(trace: &Trace) -> String {
                 intervals.join(" ")
             );
         }
-        let _ = writeln!(
-            out,
-            "  tie-break {:?}: {}",
-            output.tiebreak,
-            format_value(output.value)
-        );
+        // The words of the language, not the Rust names: an imported engine
+        // defuzzifies, a lexicographic fusion breaks a tie.
+        let how = match &tables.aggregate {
+            Some(settings) => settings
+                .iter()
+                .zip(&tables.outputs)
+                .find(|(_, o)| o.name == output.name)
+                .map_or("defuzzified".to_string(), |(s, _)| {
+                    format!("defuzzified ({})", s.defuzzifier.name())
+                }),
+            None => format!("tie-break {}", output.tiebreak.name()),
+        };
+        let _ = writeln!(out, "  {how}: {}", format_value(output.value));
     }
     out
 }

@@ -11,6 +11,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct LintArgs {
+    /// The rule files (or .fll, .fis, .fcl engines) to lint.
     #[arg(required = true)]
     files: Vec<PathBuf>,
     /// Output format.

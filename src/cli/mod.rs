@@ -55,6 +55,8 @@ mod export;
 mod files;
 mod import;
 mod lint;
+mod plot;
+mod sets;
 mod sim;
 mod table_input;
 mod test_cases;
@@ -88,6 +90,7 @@ pub struct Cli {
 enum Command {
     /// Check rule files and report every error (exit 0 clean, 1 errors, 2 I/O).
     Check {
+        /// The rule files (or .fll, .fis, .fcl engines) to check.
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
@@ -102,12 +105,18 @@ enum Command {
     /// Run several controllers on the scenarios and compare with the paper's numbers.
     Compare(compare::CompareArgs),
     /// Print the IR of a rule file as JSON.
-    Ir { file: PathBuf },
+    Ir {
+        /// The rule file (or .fll, .fis, .fcl engine).
+        file: PathBuf,
+    },
     /// Print the compiled lookup tables of a rule file as JSON.
-    Tables { file: PathBuf },
-    /// Export a rule file's compiled controller: `--to c` writes a C99 header with `decide()`.
+    Tables {
+        /// The rule file (or .fll, .fis, .fcl engine).
+        file: PathBuf,
+    },
+    /// Export a controller: `--to fll` or `--to fcl` (another tool's file), `--to c` (a C99 header with `decide()`).
     Export(export::ExportArgs),
-    /// Write another tool's controller (fuzzylite FLL) as a bbfm rule file.
+    /// Write another tool's controller (fuzzylite FLL, MATLAB FIS, IEC 61131-7 FCL) as a bbfm rule file.
     Import(import::ImportArgs),
     /// Tune a rule file's `param`s for a set of worlds with CMA-ES; writes the tuned file and a report.
     Tune(tune::TuneArgs),
@@ -115,6 +124,10 @@ enum Command {
     Diff(diff::DiffArgs),
     /// Decide the golden cases beside each file (NAME.cases.csv) again; exit 1 on a change, --update writes them.
     Test(test_cases::TestArgs),
+    /// Draw each variable's terms over its universe (SVG or PNG), an input's --set value with its degrees.
+    Plot(plot::PlotArgs),
+    /// Draw a control surface: one output over two inputs, the others held (or print it as CSV).
+    Surface(plot::SurfaceArgs),
     /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
     #[command(subcommand)]
     Worlds(worlds::WorldsCommand),
@@ -149,6 +162,8 @@ pub fn main() -> ExitCode {
         Some(Command::Tune(args)) => tune::run(&args),
         Some(Command::Diff(args)) => diff::run(&args),
         Some(Command::Test(args)) => test_cases::run(&args),
+        Some(Command::Plot(args)) => plot::run_plot(&args),
+        Some(Command::Surface(args)) => plot::run_surface(&args),
         Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)

@@ -20,6 +20,7 @@ mod fuzzylite_examples;
 mod golden;
 mod lint;
 mod memory;
+mod pictures;
 mod properties;
 mod readme;
 mod rules;

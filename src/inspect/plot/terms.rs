@@ -138,7 +138,8 @@ fn crossings(curves: &[(String, Vec<(f64, f64)>)]) -> Vec<(f64, f64)> {
             for k in 1..p.len().min(q.len()) {
                 let before = p[k - 1].1 - q[k - 1].1;
                 let after = p[k].1 - q[k].1;
-                if before == 0.0 || before.signum() == after.signum() {
+                // A crossing on a sample (symmetric terms on a grid) is a zero after a non-zero.
+                if before == 0.0 || (after != 0.0 && before.signum() == after.signum()) {
                     continue;
                 }
                 let t = before / (before - after);
