@@ -14,3 +14,6 @@ pub mod diff;
 pub mod plot;
 pub mod rules;
 pub mod space;
+
+#[cfg(test)]
+mod tests;
