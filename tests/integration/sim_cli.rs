@@ -202,6 +202,14 @@ fn watch_reruns_on_change_and_keeps_the_last_good_controller() {
     )
     .expect("write");
     let second = stdout.until("| scenario1 | 1 |");
+    // The round says when and what changed, lints the new version and
+    // compares each scenario with the last good round.
+    let round = stderr.until("since the last good round");
+    assert!(round.contains("UTC: "), "{round}");
+    assert!(round.contains("rules.bbfm changed, reloading"), "{round}");
+    assert!(round.contains("[watch] lint: "), "{round}");
+    let compared = stderr.until("scenario1: success");
+    assert!(compared.contains("scenario1: success"), "{compared}");
     let _ = child.kill();
     let _ = child.wait();
     assert_ne!(first, second, "the rerun used the edited controller");

@@ -149,13 +149,25 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
     controller: &C,
 ) -> u8 {
+    match simulate_and_summarise(args, scenarios, controller) {
+        Ok(_) => OK,
+        Err(code) => code,
+    }
+}
+
+/// `simulate_and_print` that also returns the per-scenario summaries (for `--watch`).
+fn simulate_and_summarise<C: Controller + Clone + Send + Sync>(
+    args: &SimArgs,
+    scenarios: &[Scenario],
+    controller: &C,
+) -> Result<Vec<crate::sim::summary::Summary>, u8> {
     let results = run_all(scenarios, controller, args.runs, args.seed, args.trace);
     let summaries = summaries(scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)
     {
         fail!("cannot write `{}`: {error}", dir.display());
-        return USAGE;
+        return Err(USAGE);
     }
     if args.trace && args.out.is_none() {
         out!("{}", report::traces_csv(scenarios, &results));
@@ -164,5 +176,5 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     } else {
         out!("{}", table(&summaries));
     }
-    OK
+    Ok(summaries)
 }
