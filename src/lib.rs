@@ -16,6 +16,7 @@ pub mod export;
 pub mod format;
 pub mod frontend;
 pub mod fuzzy;
+pub mod inspect;
 pub mod interchange;
 pub mod ir;
 pub mod lint;

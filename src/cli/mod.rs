@@ -47,6 +47,7 @@ mod check;
 mod compare;
 mod controllers;
 mod default_job;
+mod diff;
 mod drive;
 mod dump;
 mod errors;
@@ -57,8 +58,11 @@ mod fmt;
 mod import;
 mod lint;
 mod lsp;
+mod plot;
+mod sets;
 mod sim;
 mod table_input;
+mod test_cases;
 mod tune;
 mod worlds;
 
@@ -89,6 +93,7 @@ pub struct Cli {
 enum Command {
     /// Check rule files and report every error (exit 0 clean, 1 errors, 2 I/O).
     Check {
+        /// The rule files (or .fll, .fis, .fcl engines) to check.
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
@@ -113,15 +118,29 @@ enum Command {
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to stdout.
     Completions { shell: clap_complete::Shell },
     /// Print the IR of a rule file as JSON.
-    Ir { file: PathBuf },
+    Ir {
+        /// The rule file (or .fll, .fis, .fcl engine).
+        file: PathBuf,
+    },
     /// Print the compiled lookup tables of a rule file as JSON.
-    Tables { file: PathBuf },
-    /// Export a rule file's compiled controller: `--to c` writes a C99 header with `decide()`.
+    Tables {
+        /// The rule file (or .fll, .fis, .fcl engine).
+        file: PathBuf,
+    },
+    /// Export a controller: `--to fll` or `--to fcl` (another tool's file), `--to c` (a C99 header with `decide()`).
     Export(export::ExportArgs),
-    /// Write another tool's controller (fuzzylite FLL) as a bbfm rule file.
+    /// Write another tool's controller (fuzzylite FLL, MATLAB FIS, IEC 61131-7 FCL) as a bbfm rule file.
     Import(import::ImportArgs),
     /// Tune a rule file's `param`s for a set of worlds with CMA-ES; writes the tuned file and a report.
     Tune(tune::TuneArgs),
+    /// Where two controllers' decisions differ (exit 0 equal within the tolerance, 1 not).
+    Diff(diff::DiffArgs),
+    /// Decide the golden cases beside each file (NAME.cases.csv) again; exit 1 on a change, --update writes them.
+    Test(test_cases::TestArgs),
+    /// Draw each variable's terms over its universe (SVG or PNG), an input's --set value with its degrees.
+    Plot(plot::PlotArgs),
+    /// Draw a control surface: one output over two inputs, the others held (or print it as CSV).
+    Surface(plot::SurfaceArgs),
     /// Generate random, solvable scenario worlds (`bbfm worlds generate --kind obstacle-field ...`).
     #[command(subcommand)]
     Worlds(worlds::WorldsCommand),
@@ -166,6 +185,10 @@ pub fn main() -> ExitCode {
         Some(Command::Export(args)) => export::run(&args),
         Some(Command::Import(args)) => import::run(&args),
         Some(Command::Tune(args)) => tune::run(&args),
+        Some(Command::Diff(args)) => diff::run(&args),
+        Some(Command::Test(args)) => test_cases::run(&args),
+        Some(Command::Plot(args)) => plot::run_plot(&args),
+        Some(Command::Surface(args)) => plot::run_surface(&args),
         Some(Command::Worlds(command)) => worlds::run(&command),
     };
     ExitCode::from(code)

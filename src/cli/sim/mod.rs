@@ -183,7 +183,10 @@ fn serve(args: &SimArgs, driver: &str) -> u8 {
             remote.missed
         );
     }
-    print_results(args, &scenarios, &results)
+    match print_results(args, &scenarios, &results) {
+        Ok(_) => OK,
+        Err(code) => code,
+    }
 }
 
 /// Runs, writes `--out`, prints the table or the JSON; returns the exit code.
@@ -192,18 +195,34 @@ fn simulate_and_print<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
     controller: &C,
 ) -> u8 {
+    match simulate_and_summarise(args, scenarios, controller) {
+        Ok(_) => OK,
+        Err(code) => code,
+    }
+}
+
+/// `simulate_and_print` that also returns the per-scenario summaries (for `--watch`).
+fn simulate_and_summarise<C: Controller + Clone + Send + Sync>(
+    args: &SimArgs,
+    scenarios: &[Scenario],
+    controller: &C,
+) -> Result<Vec<crate::sim::summary::Summary>, u8> {
     let results = run_all(scenarios, controller, args.runs, args.seed, args.trace);
     print_results(args, scenarios, &results)
 }
 
-fn print_results(args: &SimArgs, scenarios: &[Scenario], results: &[Vec<(u64, Run)>]) -> u8 {
+fn print_results(
+    args: &SimArgs,
+    scenarios: &[Scenario],
+    results: &[Vec<(u64, Run)>],
+) -> Result<Vec<crate::sim::summary::Summary>, u8> {
     let results = results.to_vec();
     let summaries = summaries(scenarios, &results);
     if let Some(dir) = &args.out
         && let Err(error) = write_out(dir, scenarios, &results, &summaries, args.trace)
     {
         fail!("cannot write `{}`: {error}", dir.display());
-        return USAGE;
+        return Err(USAGE);
     }
     if args.trace && args.out.is_none() {
         out!("{}", report::traces_csv(scenarios, &results));
@@ -212,5 +231,5 @@ fn print_results(args: &SimArgs, scenarios: &[Scenario], results: &[Vec<(u64, Ru
     } else {
         out!("{}", table(&summaries));
     }
-    OK
+    Ok(summaries)
 }
