@@ -12,6 +12,12 @@ use crate::diagnostic::{Diagnostic, Problem};
 use crate::source::{SourceFile, Span};
 
 /// The YAML keys of a map, with where each value was written.
+/// The cell sizes a map may have, m per pixel.
+pub const MIN_RESOLUTION_M: f64 = 1e-4;
+pub const MAX_RESOLUTION_M: f64 = 1e3;
+/// How far from 0 a map's origin, a start or a goal may lie, m.
+pub const MAX_COORDINATE_M: f64 = 1e6;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapYaml {
     pub image: (String, Span),
@@ -115,7 +121,25 @@ pub fn parse_yaml(file: &SourceFile) -> Result<MapYaml, Vec<Diagnostic>> {
             "`resolution` must be positive",
             "metres per pixel, e.g. 0.05",
         )),
+        // A subnormal or huge cell size makes the grid's cell arithmetic
+        // meaningless (and the simulation endless).
+        Some((r, span)) if !(MIN_RESOLUTION_M..=MAX_RESOLUTION_M).contains(&r) => {
+            errors.push(invalid(
+                span,
+                "`resolution` must be between 0.0001 and 1000 metres per pixel",
+                "metres per pixel, e.g. 0.05",
+            ))
+        }
         _ => {}
+    }
+    if let Some(([x, y, _], span)) = origin
+        && (x.abs() > MAX_COORDINATE_M || y.abs() > MAX_COORDINATE_M)
+    {
+        errors.push(invalid(
+            span,
+            "the map origin must lie within a million metres of 0",
+            "e.g. `origin: [-10.0, -10.0, 0.0]`",
+        ));
     }
     if let Some(([_, _, yaw], span)) = origin
         && yaw != 0.0

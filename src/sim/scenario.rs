@@ -261,6 +261,22 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "write finite numbers",
         ));
     }
+    let far = |x: f64, y: f64| {
+        x.abs() > super::map::MAX_COORDINATE_M || y.abs() > super::map::MAX_COORDINATE_M
+    };
+    for (place, x, y, at) in [
+        ("start", start.x, start.y, parsed.start.span()),
+        ("goal", goal.x, goal.y, parsed.goal.span()),
+    ] {
+        if x.is_finite() && y.is_finite() && far(x, y) {
+            errors.push(invalid(
+                span(at),
+                &format!("the {place} must lie within a million metres of 0"),
+                place,
+                "give coordinates in metres, e.g. `x = 1.5`",
+            ));
+        }
+    }
     // Obstacles with a coordinate that is not a finite number (or a circle
     // without a positive radius) cannot be placed: say so and leave them out.
     let finite = |q: &Point| q.x.is_finite() && q.y.is_finite();
