@@ -152,7 +152,7 @@ fn told_apart(a: f64, b: f64) -> (String, String) {
     }
 }
 
-fn describe(trace: &Trace) -> String {
+pub(super) fn describe(trace: &Trace) -> String {
     let mut out = String::from("inputs:\n");
     for input in &trace.inputs {
         let note = if input.clamped {

@@ -98,7 +98,7 @@ pub fn run(args: &ImportArgs) -> u8 {
 /// resolution, which the rule file then writes as `midpoints N`; on
 /// MATLAB's grid of steps (no midpoints) the file's resolution means
 /// nothing, and the rule file has no way to say it.
-fn fix_resolutions(controller: &mut Controller) {
+pub(super) fn fix_resolutions(controller: &mut Controller) {
     if let crate::ir::Fusion::Aggregate { outputs, .. } = &mut controller.fusion {
         for (setting, output) in outputs.iter_mut().zip(&controller.outputs) {
             if output.midpoints.is_some() || output.step.is_some() {
@@ -109,13 +109,17 @@ fn fix_resolutions(controller: &mut Controller) {
 }
 
 /// Whether `text` means what `controller` means (the IR without spans).
-fn reads_back(controller: &Controller, text: &str) -> Result<(), String> {
+pub(super) fn reads_back(controller: &Controller, text: &str) -> Result<(), String> {
     let written = analyse_as(&SourceFile::new("written", text.to_string()), Format::Bbfm);
     if let Some(error) = written.diagnostics.iter().find(|d| d.is_error()) {
         return Err(format!("{} {}", error.code, error.message));
     }
     let meaning = |c: &Controller| serde_json::to_string(c).unwrap_or_default();
-    if meaning(&written.controller) == meaning(controller) {
+    // The text carries the numbers the engine sees, not a rule file's
+    // `param` declarations (they are for `bbfm tune`).
+    let mut numbers = controller.clone();
+    numbers.tuning = Default::default();
+    if meaning(&written.controller) == meaning(&numbers) {
         Ok(())
     } else {
         Err("the IR differs".into())

@@ -52,6 +52,7 @@ mod errors;
 mod eval;
 mod export;
 mod files;
+pub mod fuzz;
 mod import;
 mod lint;
 mod sim;

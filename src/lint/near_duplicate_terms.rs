@@ -19,12 +19,30 @@ Example:
 fn check(context: &Context, findings: &mut Findings) {
     let near = context.settings.near_identical;
     for (variable, samples) in context.sampled_variables() {
+        // Terms with the very same samples form a class; past the cap, a pair
+        // is counted from its classes alone, so 8,000 copies of one term take
+        // milliseconds instead of comparing 32 million pairs sample by sample.
+        let mut classes = std::collections::HashMap::new();
+        let class: Vec<usize> = samples
+            .memberships
+            .iter()
+            .enumerate()
+            .map(|(k, m)| {
+                let bits: Vec<u64> = m.iter().map(|x| x.to_bits()).collect();
+                *classes.entry(bits).or_insert(k)
+            })
+            .collect();
+        let mut near_classes = std::collections::HashMap::new();
         for b in 0..variable.terms.len() {
             for a in 0..b {
                 let (ma, mb) = (&samples.memberships[a], &samples.memberships[b]);
                 if findings.full() {
                     // Only counted: stop at the first sample that tells them apart.
-                    if !ma.iter().zip(mb).any(|(x, y)| (x - y).abs() > near) {
+                    let close = class[a] == class[b]
+                        || *near_classes.entry((class[a], class[b])).or_insert_with(|| {
+                            !ma.iter().zip(mb).any(|(x, y)| (x - y).abs() > near)
+                        });
+                    if close {
                         findings.count(None, None, None);
                     }
                     continue;

@@ -16,18 +16,22 @@ Example:
     check,
 };
 
+/// How far apart two output terms are, by pair, only for the pairs asked
+/// about: a square table of every pair would take a gigabyte for an output
+/// of 8,000 terms.
+type Apart = std::collections::HashMap<(usize, usize), (f64, f64)>;
+
 fn check(context: &Context, findings: &mut Findings) {
     let settings = context.settings;
     let c = context.controller;
     // The consequents' overlap per output and pair of terms, as needed.
-    let mut apart_memo: Vec<Vec<Option<(f64, f64)>>> = vec![Vec::new(); c.outputs.len()];
-    let apart = |memo: &mut Vec<Vec<Option<(f64, f64)>>>, output: usize, a: usize, b: usize| {
-        let terms = c.outputs[output].terms.len();
-        let memo = &mut memo[output];
-        if memo.is_empty() {
-            memo.resize(terms * terms, None);
-        }
-        *memo[a * terms + b].get_or_insert_with(|| context.fine_outputs[output].overlap(a, b))
+    // By pair of output terms, only the pairs asked about: a square table of
+    // every pair would take a gigabyte for an output of 8,000 terms.
+    let mut apart_memo: Vec<Apart> = vec![Apart::new(); c.outputs.len()];
+    let apart = |memo: &mut Vec<Apart>, output: usize, a: usize, b: usize| {
+        *memo[output]
+            .entry((a, b))
+            .or_insert_with(|| context.fine_outputs[output].overlap(a, b))
     };
     let mut candidates = Vec::new();
     for (b, behaviour) in c.behaviours.iter().enumerate() {
@@ -144,12 +148,16 @@ fn value(cell: Option<usize>) -> usize {
 
 /// Per input, how strongly two cells can hold together, and where: a term
 /// against a don't care is the term's peak, two terms their overlap;
-/// computed once for the values the rules use.
+/// computed once for the values the rules use. The table is square in the
+/// values used, not in the terms: an input of 8,000 terms that the rows use
+/// two of takes nine entries, not 64 million.
 struct Heights {
-    /// `table[input][v1 * values[input] + v2]`; NaN where not computed.
+    /// `table[input][slot(v1) * used[input].len() + slot(v2)]`; NaN where not computed.
     table: Vec<Vec<(f64, f64)>>,
     values: Vec<usize>,
     used: Vec<Vec<usize>>,
+    /// `slot[input][value]`: the value's place in `used[input]` (`usize::MAX`: unused).
+    slot: Vec<Vec<usize>>,
 }
 
 impl Heights {
@@ -157,6 +165,7 @@ impl Heights {
         let mut table = Vec::new();
         let mut used = Vec::new();
         let mut sizes = Vec::new();
+        let mut slot = Vec::new();
         for (input, samples) in context.fine_inputs.iter().enumerate().take(rows.width()) {
             let values = samples.memberships.len() + 1;
             let present: Vec<usize> = (0..values)
@@ -165,10 +174,15 @@ impl Heights {
                     rows.having(input, cell).iter().any(|w| *w != 0)
                 })
                 .collect();
-            let mut t = vec![(f64::NAN, 0.0); values * values];
-            for &v1 in &present {
-                for &v2 in &present {
-                    t[v1 * values + v2] = match (v1.checked_sub(1), v2.checked_sub(1)) {
+            let n = present.len();
+            let mut places = vec![usize::MAX; values];
+            for (k, &v) in present.iter().enumerate() {
+                places[v] = k;
+            }
+            let mut t = vec![(f64::NAN, 0.0); n * n];
+            for (k1, &v1) in present.iter().enumerate() {
+                for (k2, &v2) in present.iter().enumerate() {
+                    t[k1 * n + k2] = match (v1.checked_sub(1), v2.checked_sub(1)) {
                         (None, None) => (f64::NAN, 0.0),
                         (Some(t), None) | (None, Some(t)) => samples.peak(t),
                         (Some(a), Some(b)) => samples.overlap(a, b),
@@ -178,17 +192,28 @@ impl Heights {
             table.push(t);
             used.push(present);
             sizes.push(values);
+            slot.push(places);
         }
         Heights {
             table,
             values: sizes,
             used,
+            slot,
         }
     }
 
     /// The height for two cell values (0 = don't care), not both don't cares.
     fn height(&self, input: usize, v1: u32, v2: u32) -> f64 {
-        self.table[input][v1 as usize * self.values[input] + v2 as usize].0
+        self.entry(input, v1 as usize, v2 as usize).0
+    }
+
+    /// The entry of two values the rows use (a value no row uses has none).
+    fn entry(&self, input: usize, v1: usize, v2: usize) -> (f64, f64) {
+        let (slots, n) = (&self.slot[input], self.used[input].len());
+        match (slots[v1], slots[v2]) {
+            (k1, k2) if k1 < n && k2 < n => self.table[input][k1 * n + k2],
+            _ => (f64::NAN, 0.0),
+        }
     }
 
     /// The height and where it is reached; `None` for two don't cares.
@@ -196,7 +221,7 @@ impl Heights {
         if t1.is_none() && t2.is_none() {
             return None;
         }
-        Some(self.table[input][value(t1) * self.values[input] + value(t2)])
+        Some(self.entry(input, value(t1), value(t2)))
     }
 
     /// `compatible[input][v2]`: the rules whose cell for `input` can pass
@@ -211,6 +236,9 @@ impl Heights {
             .map(|input| {
                 (0..self.values[input])
                     .map(|v2| {
+                        if self.slot[input][v2] == usize::MAX {
+                            return Vec::new(); // no row has this value
+                        }
                         let mut set = vec![0u64; words];
                         for &v1 in &self.used[input] {
                             let pass = match self.get(input, v1.checked_sub(1), v2.checked_sub(1)) {

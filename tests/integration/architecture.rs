@@ -72,6 +72,8 @@ const MAY_IMPORT: &[(&str, &[&str])] = &[
     ),
     ("sim", &["engine", "compile", "rng", "diagnostic", "source"]),
     ("worlds", &["sim", "rng"]),
+    // `src/bin/`: the binaries besides bbfm reach the library through `bbfm::cli`.
+    ("bin", &["cli"]),
     ("baseline", &["sim"]),
     (
         "tune",

@@ -15,6 +15,7 @@ mod fcl;
 mod fis;
 mod fixtures;
 mod fll_export;
+mod fuzz;
 mod fuzzylite_examples;
 mod lint;
 mod memory;
