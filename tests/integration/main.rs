@@ -1,6 +1,7 @@
 //! The integration tests: one binary, one module per concern.
 
 mod architecture;
+mod bad_inputs;
 mod baselines;
 mod blend;
 mod cli;
