@@ -3,7 +3,7 @@
 /// The candidate closest to `wanted`: an exact case-insensitive match first
 /// (`Lpo` -> `LPo`), otherwise the smallest edit distance, if it is small
 /// enough for the suggestion to be plausible: at most a third of the length,
-/// so a one- or two-letter name is only matched up to case.
+/// and at least one edit for a name of two letters or more (`Zz` -> `Z`).
 pub fn closest<'a>(wanted: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<String> {
     // Names longer than this are not typos worth a quadratic comparison.
     const LONGEST: usize = 64;
@@ -20,7 +20,9 @@ pub fn closest<'a>(wanted: &str, candidates: impl IntoIterator<Item = &'a str>) 
     {
         return Some(same.to_string());
     }
-    let limit = wanted.chars().count() / 3;
+    // A third of the length; a short name still one edit away (`Zz` for `Z`).
+    let length = wanted.chars().count();
+    let limit = if length >= 2 { (length / 3).max(1) } else { 0 };
     candidates
         .iter()
         .filter(|c| **c != wanted)

@@ -397,6 +397,62 @@ pub enum Problem {
 /// whatever walks a condition (`syntax::MAX_NESTING`).
 pub const MAX_NESTING: usize = 64;
 
+/// The words of the rule language that begin an item or a statement, or
+/// join its parts: a misspelt one (`ouput`, `threshhold`, `use`) gets a
+/// did-you-mean in a syntax error.
+pub const KEYWORDS: &[&str] = &[
+    "param",
+    "keep",
+    "terms",
+    "input",
+    "output",
+    "behaviour",
+    "fusion",
+    "uses",
+    "step",
+    "midpoints",
+    "threshold",
+    "partial",
+    "table",
+    "rule",
+    "allow",
+    "conjunction",
+    "disjunction",
+    "implication",
+    "priority",
+    "tolerance",
+    "tiebreak",
+    "context",
+    "combine",
+    "defuzzify",
+    "aggregation",
+    "weighted",
+    "activation",
+    "default",
+    "lock",
+    "then",
+    "with",
+];
+
+/// The words that begin a top-level item.
+pub const ITEM_KEYWORDS: &[&str] = &[
+    "param",
+    "keep",
+    "terms",
+    "input",
+    "output",
+    "behaviour",
+    "fusion",
+];
+
+/// The keyword `word` is probably a misspelling of (not `word` itself).
+pub fn misspelt_keyword(word: &str, keywords: &[&'static str]) -> Option<String> {
+    if keywords.contains(&word) || word == "behavior" {
+        return None;
+    }
+    crate::suggest::closest(word, keywords.iter().copied())
+}
+
 /// The maximum number of points of an output grid.
 pub const MAX_GRID_POINTS: usize = 1_000_000;
 
@@ -498,14 +554,21 @@ impl Problem {
     fn texts(&self) -> (String, String, Option<String>) {
         use Problem::*;
         match self {
-            Syntax { expected, found } => (
-                format!("expected {}, found {found}", one_of(expected)),
-                format!("expected {}", one_of(expected)),
-                expected
+            Syntax { expected, found } => {
+                let word = found.trim_matches('`');
+                let typo = misspelt_keyword(word, KEYWORDS)
+                    .filter(|_| found.starts_with('`'))
+                    .map(|near| format!("did you mean `{near}`?"));
+                let unclosed = expected
                     .iter()
                     .any(|e| e == "`}`")
-                    .then(|| "if the block ends here, its closing `}` is missing".to_string()),
-            ),
+                    .then(|| "if the block ends here, its closing `}` is missing".to_string());
+                (
+                    format!("expected {}, found {found}", one_of(expected)),
+                    format!("expected {}", one_of(expected)),
+                    typo.or(unclosed),
+                )
+            }
             NotUtf8 => (
                 "the file is not UTF-8 text".into(),
                 "this byte is not valid UTF-8".into(),

@@ -111,8 +111,12 @@ impl<'t> Builder<'t> {
                 Rule::behaviour => items.push(Item::Behaviour(self.behaviour(part))),
                 Rule::fusion => items.push(Item::Fusion(self.fusion(part))),
                 Rule::bad_item => {
-                    broken.extend(broken_item(part.as_str()));
-                    self.swallowed(part, Rule::item_alone);
+                    for (offset, piece) in broken_pieces(part.as_str()) {
+                        broken.extend(broken_item(piece));
+                        let start = part.as_span().start() + offset;
+                        self.diagnostics
+                            .push(reparse(Rule::item_alone, self.text, piece, start));
+                    }
                 }
                 _ => {}
             }
@@ -469,6 +473,34 @@ fn lint_names(pair: Pair<Rule>) -> Vec<Name> {
 }
 
 /// The keyword and name a broken item starts with, if it starts like an item.
+/// A broken item split where a line starts with a misspelt item keyword
+/// (`ouput u in ...`): the grammar's recovery swallows every line up to the
+/// next item keyword, which would hide that line's own error.
+fn broken_pieces(text: &str) -> Vec<(usize, &str)> {
+    let mut starts = vec![0];
+    let mut at = 0;
+    for line in text.split_inclusive('\n') {
+        let word: String = line
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        if at > 0
+            && !word.is_empty()
+            && crate::diagnostic::misspelt_keyword(&word, crate::diagnostic::ITEM_KEYWORDS)
+                .is_some()
+        {
+            starts.push(at);
+        }
+        at += line.len();
+    }
+    starts.push(text.len());
+    starts
+        .windows(2)
+        .map(|w| (w[0], text[w[0]..w[1]].trim_end()))
+        .filter(|(_, piece)| !piece.is_empty())
+        .collect()
+}
+
 fn broken_item(text: &str) -> Option<BrokenItem> {
     let mut words = text
         .split(|c: char| !(c.is_alphanumeric() || c == '_'))

@@ -31,8 +31,66 @@ pub(crate) fn syntax_diagnostic(error: &Error<Rule>, file: &str, offset: usize) 
         expected.retain(|e| !continuation(e));
     }
     let start = offset + position;
+    if let Some(better) = missing_piece(file, start) {
+        return better;
+    }
     let (found, width) = found_at(file, start);
     Problem::Syntax { expected, found }.at(Span::new(start, start + width))
+}
+
+/// The words of the line before `position`, last first.
+fn words_before(file: &str, position: usize) -> Vec<&str> {
+    let line_start = file[..position].rfind('\n').map_or(0, |i| i + 1);
+    let line = file[line_start..position].split('#').next().unwrap_or("");
+    line.split_whitespace().rev().collect()
+}
+
+/// Two mistakes whose first failure names the wrong token: a conclusion
+/// after another without a comma (`then u is S omega is Z` fails at
+/// `omega`), and a connective with no condition after it (`if d_r is C and
+/// then u is S` reads `then` as a variable and fails at `u`).
+fn missing_piece(file: &str, position: usize) -> Option<Diagnostic> {
+    let file_at = file.get(position..)?;
+    let next: String = file_at
+        .trim_start_matches([' ', '\t'])
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect();
+    let before = words_before(file, position);
+    // `if x is A and then ...`: `then` was taken for a variable.
+    if let [then, connective, ..] = before.as_slice()
+        && *then == "then"
+        && ["and", "or", "not", "if"].contains(connective)
+    {
+        let at = file[..position].rfind("then")?;
+        return Some(
+            Problem::Syntax {
+                expected: vec![format!(
+                    "a condition `VARIABLE is TERM` after `{connective}`"
+                )],
+                found: "`then`".into(),
+            }
+            .at(Span::new(at, at + 4)),
+        );
+    }
+    // `... then u is S omega is Z`: a conclusion just ended, another starts.
+    let after_next = file_at.trim_start_matches([' ', '\t'])[next.len()..].trim_start();
+    // Reversed words: the last `is` comes after the last `then` (a conclusion
+    // of this rule), with a term after it.
+    let last = |word: &str| before.iter().position(|w| *w == word);
+    let conclusion_ended =
+        matches!((last("is"), last("then")), (Some(is), Some(then)) if is > 0 && is < then);
+    if !next.is_empty() && after_next.starts_with("is ") && conclusion_ended {
+        let at = position + (file_at.len() - file_at.trim_start_matches([' ', '\t']).len());
+        return Some(
+            Problem::Syntax {
+                expected: vec!["`,` between two conclusions (`then u is S, omega is Z`)".into()],
+                found: format!("`{next}`"),
+            }
+            .at(Span::new(at, at + next.len())),
+        );
+    }
+    None
 }
 
 /// What is at `position` of the file, in words, and how many bytes to underline.

@@ -427,6 +427,21 @@ impl Lowering {
             }
         }
         let weight = rule.weight.as_ref().map(|w| self.number(w)).unwrap_or(1.0);
+        if !ok
+            && let Some(w) = &rule.weight
+            && weight.is_finite()
+            && !(0.0..=1.0).contains(&weight)
+        {
+            // The rule is dropped, so `check` never sees its weight: say it now,
+            // in the same run as the errors that dropped it.
+            self.error(
+                Problem::OutOfUnitRange {
+                    setting: "weight",
+                    value: weight,
+                }
+                .at(w.span),
+            );
+        }
         ok.then(|| Rule {
             label,
             antecedent: antecedent.expect("checked above"),
