@@ -70,11 +70,24 @@ fn options(args: &LintArgs) -> Result<Options, String> {
 /// Front-end diagnostics and lint findings of one file.
 pub fn lint_file(source: &SourceFile, options: &Options) -> Vec<Diagnostic> {
     let analysis = crate::frontend::analyse_as(source, crate::frontend::Format::of(&source.name));
-    let mut diagnostics = analysis.diagnostics.clone();
+    // Errors first: they explain many warnings, which are left out (`lint::without_explained`).
+    let (mut diagnostics, front_end_warnings): (Vec<Diagnostic>, Vec<Diagnostic>) = analysis
+        .diagnostics
+        .iter()
+        .cloned()
+        .partition(Diagnostic::is_error);
+    let mut findings = front_end_warnings;
     if let Some(tables) = crate::frontend::compile_for_lint(&analysis) {
-        diagnostics.extend(lint::lint(&analysis.controller, &tables, options));
+        let found = lint::lint(&analysis.controller, &tables, options);
+        findings.extend(lint::without_explained(
+            &analysis.controller,
+            &diagnostics,
+            found,
+        ));
     }
     crate::diagnostic::sort(&mut diagnostics);
+    crate::diagnostic::sort(&mut findings);
+    diagnostics.extend(findings);
     diagnostics
 }
 

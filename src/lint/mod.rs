@@ -19,6 +19,7 @@ mod coverage_gap;
 mod dead_rule;
 mod discontinuous_rules;
 mod duplicate_rules;
+mod explained;
 mod near_duplicate_terms;
 mod overlapping_conflict;
 mod shadowed_rule;
@@ -30,6 +31,7 @@ mod unused_term;
 mod unused_variable;
 
 pub use context::{Context, Settings};
+pub use explained::without_explained;
 
 use crate::compile::Tables;
 use crate::diagnostic::{Diagnostic, Severity};

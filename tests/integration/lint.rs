@@ -544,3 +544,30 @@ fn lint_caps_findings_in_text_and_json() {
     assert_eq!(text.matches("warning[L012]").count(), 5, "{text}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn lint_on_a_file_with_errors_shows_them_first_and_counts_the_warnings_they_explain() {
+    let out = bbfm(&["lint", "tests/data/lint/with-errors/errors-first.bbfm"]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8_lossy(&out.stderr).into_owned();
+    let heads: Vec<&str> = text
+        .lines()
+        .filter(|l| l.starts_with("error[") || l.starts_with("warning[") || l.starts_with("note["))
+        .collect();
+    assert!(heads[0].starts_with("error[E0102]"), "{text}");
+    // What the dropped rule used is not reported as unused, only counted.
+    assert!(
+        heads.iter().all(|h| !h.starts_with("warning[L008]")),
+        "{text}"
+    );
+    assert!(
+        heads.iter().any(|h| h.starts_with("note[L008]: 3 L008")),
+        "{text}"
+    );
+    // What no error explains is still reported.
+    assert!(
+        heads.iter().any(|h| h.starts_with("warning[L012]")),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
