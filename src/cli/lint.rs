@@ -53,7 +53,7 @@ fn options(args: &LintArgs) -> Result<Options, String> {
                 match crate::suggest::closest(code, names) {
                     Some(near) => format!("`{code}` is not a lint; did you mean `{near}`?"),
                     None => format!(
-                        "`{code}` is not a lint; `bbfm explain L001` ... `L018` describe them"
+                        "`{code}` is not a lint; `bbfm explain L001` ... `L019` describe them"
                     ),
                 }
             })?;

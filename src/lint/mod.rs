@@ -29,6 +29,7 @@ mod terms_out_of_order;
 mod unused_parameter;
 mod unused_term;
 mod unused_variable;
+mod weak_coverage;
 
 pub use context::{Context, Settings};
 pub use explained::without_explained;
@@ -235,6 +236,7 @@ pub const LINTS: &[Lint] = &[
     discontinuous_rules::LINT,
     constant_context::LINT,
     unused_parameter::LINT,
+    weak_coverage::LINT,
 ];
 
 /// The pseudo-lint for `allow(...)` naming no lint.

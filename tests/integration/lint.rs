@@ -571,3 +571,27 @@ fn lint_on_a_file_with_errors_shows_them_first_and_counts_the_warnings_they_expl
     );
     insta::assert_snapshot!(text);
 }
+
+#[test]
+fn deleting_goal_reachings_row_m_ln_leaves_a_weakly_covered_cell() {
+    let text = std::fs::read_to_string(super::common::root().join("rules/bbfm.bbfm"))
+        .expect("rules/bbfm.bbfm");
+    let weak = |text: &str| -> Vec<String> {
+        lint_text(text, &only("L019"))
+            .into_iter()
+            .filter(|d| d.code == "L019")
+            .map(|d| format!("{} / {}", d.message, d.label))
+            .collect()
+    };
+    assert_eq!(weak(&text), Vec::<String>::new());
+    let row = "     8: M LN => M LNo\n";
+    assert!(text.contains(row));
+    // Without it the strongest rule at rho = 1, alpha = -pi fires at about 0.01: covered in name only.
+    let found = weak(&text.replacen(row, "", 1));
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(
+        found[0].contains("`goal_reaching`") && found[0].contains("alpha is LN, rho is M"),
+        "{found:?}"
+    );
+    assert!(found[0].contains("alpha = -3.1416"), "{found:?}");
+}
