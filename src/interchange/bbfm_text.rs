@@ -463,7 +463,10 @@ impl Writer<'_> {
                     .iter()
                     .map(|&b| behaviours[b].name.as_str())
                     .collect();
-                let _ = writeln!(self.out, "  priority {}", order.join(" > "));
+                // No behaviours, no order: an empty `priority` would read the next word as one.
+                if !order.is_empty() {
+                    let _ = writeln!(self.out, "  priority {}", order.join(" > "));
+                }
                 let tolerance = self.number("the tolerance", *tolerance);
                 let _ = writeln!(self.out, "  tolerance {tolerance}");
                 for (output, tiebreak) in outputs.iter().zip(tiebreaks) {

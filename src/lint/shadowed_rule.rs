@@ -37,12 +37,15 @@ fn check(context: &Context, findings: &mut Findings) {
                     }
                 },
             );
-            let same = rows.same_as(specific);
-            for general in ones(&general_rules) {
-                // Identical cells are the other lints' business.
-                if same.binary_search(&general).is_ok() {
-                    continue;
+            // Identical cells are the other lints' business: cleared from the
+            // set first, so 6,000 copies of one row cost bit clears, not 36
+            // million searches.
+            for &same in rows.same_as(specific) {
+                if let Some(word) = general_rules.get_mut(same / 64) {
+                    *word &= !(1u64 << (same % 64));
                 }
+            }
+            for general in ones(&general_rules) {
                 let (g, s) = (&behaviour.rules[general], &behaviour.rules[specific]);
                 // A lighter general rule does not fire at least as strongly.
                 if conclusions.weights[general] < conclusions.weights[specific]
