@@ -55,6 +55,7 @@ mod eval;
 mod export;
 mod files;
 mod fmt;
+pub mod fuzz;
 mod import;
 mod lint;
 mod lsp;

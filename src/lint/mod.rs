@@ -19,6 +19,7 @@ mod coverage_gap;
 mod dead_rule;
 mod discontinuous_rules;
 mod duplicate_rules;
+mod explained;
 mod near_duplicate_terms;
 mod overlapping_conflict;
 mod shadowed_rule;
@@ -28,8 +29,10 @@ mod terms_out_of_order;
 mod unused_parameter;
 mod unused_term;
 mod unused_variable;
+mod weak_coverage;
 
 pub use context::{Context, Settings};
+pub use explained::without_explained;
 
 use crate::compile::Tables;
 use crate::diagnostic::{Diagnostic, Severity};
@@ -233,6 +236,7 @@ pub const LINTS: &[Lint] = &[
     discontinuous_rules::LINT,
     constant_context::LINT,
     unused_parameter::LINT,
+    weak_coverage::LINT,
 ];
 
 /// The pseudo-lint for `allow(...)` naming no lint.

@@ -271,7 +271,7 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
         if x.is_finite() && y.is_finite() && far(x, y) {
             errors.push(invalid(
                 span(at),
-                &format!("the {place} must lie within a million metres of 0"),
+                format!("the {place} must lie within a million metres of 0"),
                 place,
                 "give coordinates in metres, e.g. `x = 1.5`",
             ));

@@ -544,3 +544,54 @@ fn lint_caps_findings_in_text_and_json() {
     assert_eq!(text.matches("warning[L012]").count(), 5, "{text}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn lint_on_a_file_with_errors_shows_them_first_and_counts_the_warnings_they_explain() {
+    let out = bbfm(&["lint", "tests/data/lint/with-errors/errors-first.bbfm"]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8_lossy(&out.stderr).into_owned();
+    let heads: Vec<&str> = text
+        .lines()
+        .filter(|l| l.starts_with("error[") || l.starts_with("warning[") || l.starts_with("note["))
+        .collect();
+    assert!(heads[0].starts_with("error[E0102]"), "{text}");
+    // What the dropped rule used is not reported as unused, only counted.
+    assert!(
+        heads.iter().all(|h| !h.starts_with("warning[L008]")),
+        "{text}"
+    );
+    assert!(
+        heads.iter().any(|h| h.starts_with("note[L008]: 3 L008")),
+        "{text}"
+    );
+    // What no error explains is still reported.
+    assert!(
+        heads.iter().any(|h| h.starts_with("warning[L012]")),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn deleting_goal_reachings_row_m_ln_leaves_a_weakly_covered_cell() {
+    let text = std::fs::read_to_string(super::common::root().join("rules/bbfm.bbfm"))
+        .expect("rules/bbfm.bbfm");
+    let weak = |text: &str| -> Vec<String> {
+        lint_text(text, &only("L019"))
+            .into_iter()
+            .filter(|d| d.code == "L019")
+            .map(|d| format!("{} / {}", d.message, d.label))
+            .collect()
+    };
+    assert_eq!(weak(&text), Vec::<String>::new());
+    let row = "     8: M LN => M LNo\n";
+    assert!(text.contains(row));
+    // Without it the strongest rule at rho = 1, alpha = -pi fires at about 0.01: covered in name only.
+    let found = weak(&text.replacen(row, "", 1));
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(
+        found[0].contains("`goal_reaching`") && found[0].contains("alpha is LN, rho is M"),
+        "{found:?}"
+    );
+    assert!(found[0].contains("alpha = -3.1416"), "{found:?}");
+}

@@ -1,6 +1,7 @@
 //! The integration tests: one binary, one module per concern.
 
 mod architecture;
+mod bad_inputs;
 mod baselines;
 mod blend;
 mod cli;
@@ -19,6 +20,7 @@ mod fis;
 mod fixtures;
 mod fll_export;
 mod fmt;
+mod fuzz;
 mod fuzzylite_examples;
 mod fuzzylite_exports;
 mod golden;
