@@ -66,8 +66,14 @@ fn a_file_with_syntax_errors_is_left_as_it_is_and_its_errors_reported() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("1 left as they are"));
 }
 
-/// Every rule file of the repository that parses, with its text.
-fn parsing_files() -> Vec<(PathBuf, String)> {
+/// Every rule file of the repository that parses, with its text (read once
+/// per test process: the property tests pick from it per case).
+fn parsing_files() -> &'static [(PathBuf, String)] {
+    static FILES: std::sync::OnceLock<Vec<(PathBuf, String)>> = std::sync::OnceLock::new();
+    FILES.get_or_init(read_parsing_files)
+}
+
+fn read_parsing_files() -> Vec<(PathBuf, String)> {
     ["rules", "tests/data"]
         .iter()
         .flat_map(|folder| files_with_extension(folder, "bbfm"))
@@ -88,8 +94,8 @@ fn formatting_every_rule_file_keeps_its_ir_and_is_idempotent() {
     let files = parsing_files();
     assert!(files.len() > 50, "{} files", files.len());
     for (path, text) in files {
-        let once = format(&text);
-        assert_eq!(ir(&once), ir(&text), "{}", path.display());
+        let once = format(text);
+        assert_eq!(ir(&once), ir(text), "{}", path.display());
         assert_eq!(format(&once), once, "{} is not idempotent", path.display());
     }
 }
