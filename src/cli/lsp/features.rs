@@ -217,36 +217,9 @@ pub fn references(
         .collect()
 }
 
-const KEYWORDS: &[&str] = &[
-    "terms",
-    "input",
-    "output",
-    "behaviour",
-    "fusion",
-    "param",
-    "keep coverage",
-    "uses",
-    "in",
-    "step",
-    "threshold",
-    "partial",
-    "allow",
-    "table",
-    "rule",
-    "if",
-    "then",
-    "and",
-    "or",
-    "not",
-    "is",
-    "with",
-    "priority",
-    "tolerance",
-    "tiebreak",
-    "context",
-    "combine",
-    "defuzzify",
-];
+/// Words the completion offers besides `diagnostic::KEYWORDS` (which
+/// begin items and statements): the ones that join a statement's parts.
+const JOINERS: &[&str] = &["coverage", "in", "if", "and", "or", "not", "is"];
 
 fn item(label: &str, kind: CompletionItemKind, detail: Option<String>) -> CompletionItem {
     CompletionItem {
@@ -339,8 +312,9 @@ pub fn completion(doc: &Document, position: Position) -> Vec<CompletionItem> {
             return terms(doc, variable);
         }
     }
-    let mut items: Vec<CompletionItem> = KEYWORDS
+    let mut items: Vec<CompletionItem> = crate::diagnostic::KEYWORDS
         .iter()
+        .chain(JOINERS)
         .map(|k| item(k, CompletionItemKind::KEYWORD, None))
         .collect();
     let c = &doc.controller;
