@@ -10,7 +10,7 @@ use proptest::prelude::*;
 use std::path::PathBuf;
 
 /// The folders whose rule files must be formatted (`bbfm fmt --check`).
-const FORMATTED: &[&str] = &["rules", "tests/data/tune"];
+const FORMATTED: &[&str] = &["rules", "tests/data"];
 
 #[test]
 fn the_repositorys_rule_files_are_formatted() {
