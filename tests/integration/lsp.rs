@@ -165,6 +165,16 @@ fn an_editor_session_gets_diagnostics_hover_definition_completion_fixes_and_form
         "{text}"
     );
 
+    // Hover over a row's label: the rule in words.
+    let hover = client.request("textDocument/hover", at(11, 4));
+    let text = hover["result"]["contents"]["value"]
+        .as_str()
+        .expect("markdown");
+    assert!(
+        text.contains("rule `1` of `go`**: if d is NEAR then u is S"),
+        "{text}"
+    );
+
     // Definition of the cell `NEAR`: the term set's line 1.
     let definition = client.request("textDocument/definition", at(11, 7));
     assert_eq!(

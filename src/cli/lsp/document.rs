@@ -17,6 +17,9 @@ pub struct Document {
     pub symbols: Symbols,
     /// The IR, for hover texts.
     pub controller: crate::ir::Controller,
+    /// Every rule as a sentence, behaviour by behaviour (none when the
+    /// file does not compile).
+    pub rules: Vec<Vec<crate::inspect::rules::RuleText>>,
 }
 
 impl Document {
@@ -24,7 +27,11 @@ impl Document {
         let source = SourceFile::new(name, text);
         let format = Format::of(name);
         let diagnostics = super::super::lint::lint_file(&source, &crate::lint::Options::default());
-        let controller = crate::frontend::analyse_as(&source, format).controller;
+        let analysis = crate::frontend::analyse_as(&source, format);
+        let rules = crate::frontend::compile_for_lint(&analysis)
+            .map(|tables| crate::inspect::rules::all(&tables))
+            .unwrap_or_default();
+        let controller = analysis.controller;
         let symbols = if format == Format::Bbfm {
             Symbols::of(&crate::syntax::parse(&source.text).0)
         } else {
@@ -36,6 +43,7 @@ impl Document {
             diagnostics,
             symbols,
             controller,
+            rules,
         }
     }
 

@@ -160,6 +160,17 @@ fn describe(doc: &Document, symbol: &Symbol) -> Option<String> {
             ))
         }
         Symbol::Parameter(name) => Some(format!("**parameter `{name}`** (tunable by `bbfm tune`)")),
+        Symbol::Rule { behaviour, label } => {
+            let rule = doc
+                .rules
+                .iter()
+                .flatten()
+                .find(|r| r.behaviour == *behaviour && r.label == *label)?;
+            Some(format!(
+                "**rule `{label}` of `{behaviour}`**: {}",
+                rule.sentence()
+            ))
+        }
     }
 }
 

@@ -19,6 +19,11 @@ pub enum Symbol {
     },
     Behaviour(String),
     Parameter(String),
+    /// A rule's label (a table row's or a `rule`'s).
+    Rule {
+        behaviour: String,
+        label: String,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -150,6 +155,7 @@ impl Symbols {
             Item::Behaviour(b) => {
                 self.push(&b.name, Symbol::Behaviour(b.name.text.clone()), true);
                 for statement in &b.statements {
+                    self.rule_labels(&b.name.text, statement);
                     self.behaviour_statement(statement);
                 }
             }
@@ -158,6 +164,23 @@ impl Symbols {
                     self.fusion_statement(statement);
                 }
             }
+        }
+    }
+
+    fn rule_labels(&mut self, behaviour: &str, statement: &BehaviourStatement) {
+        let labels: Vec<&Name> = match statement {
+            BehaviourStatement::Table(table) => {
+                table.rows.iter().filter_map(|r| r.label.as_ref()).collect()
+            }
+            BehaviourStatement::Rule(rule) => rule.label.iter().collect(),
+            _ => Vec::new(),
+        };
+        for label in labels {
+            let symbol = Symbol::Rule {
+                behaviour: behaviour.to_string(),
+                label: label.text.clone(),
+            };
+            self.push(label, symbol, true);
         }
     }
 
