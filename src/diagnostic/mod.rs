@@ -443,16 +443,8 @@ pub const KEYWORDS: &[&str] = &[
     "with",
 ];
 
-/// The words that begin a top-level item.
-pub const ITEM_KEYWORDS: &[&str] = &[
-    "param",
-    "keep",
-    "terms",
-    "input",
-    "output",
-    "behaviour",
-    "fusion",
-];
+/// The words that begin a top-level item: the first seven of `KEYWORDS`.
+pub const ITEM_KEYWORDS: &[&str] = KEYWORDS.split_at(7).0;
 
 /// The keyword `word` is probably a misspelling of (not `word` itself).
 pub fn misspelt_keyword(word: &str, keywords: &[&'static str]) -> Option<String> {
@@ -1240,4 +1232,23 @@ fn listed<'a>(names: impl Iterator<Item = &'a str>) -> String {
 fn one_of_described<'a>(names: impl Iterator<Item = (&'a str, &'a str)>) -> String {
     let described: Vec<String> = names.map(|(n, what)| format!("`{n}` ({what})")).collect();
     one_of(&described)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_item_keywords_are_the_words_that_begin_an_item() {
+        assert_eq!(
+            super::ITEM_KEYWORDS,
+            [
+                "param",
+                "keep",
+                "terms",
+                "input",
+                "output",
+                "behaviour",
+                "fusion"
+            ]
+        );
+    }
 }

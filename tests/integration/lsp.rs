@@ -88,6 +88,26 @@ const URI: &str = "file:///tmp/robot.bbfm";
 
 const BROKEN: &str = "terms distance {\n  NEAR = sigmoid(-8, 0.6)\n  FAR  = sigmoid(8, 1.4)\n}\ninput d in [0, 4] uses distance\noutput u in [0, 1] step 0.1 {\n  S = gaussian(0, 0.2)\n  L = gaussian(1, 0.2)\n}\nbehaviour go {\n  table (d) => (u) {\n    1: NEAR => S\n    2: FAT  => L\n  }\n}\nfusion lexicographic {\n  priority go\n  tiebreak u largest\n}\n";
 
+/// The markdown a hover at `position` answers.
+fn hover_text(client: &mut Client, position: Value) -> String {
+    let hover = client.request("textDocument/hover", position);
+    hover["result"]["contents"]["value"]
+        .as_str()
+        .expect("markdown")
+        .to_string()
+}
+
+/// The labels a completion at `position` offers, in order.
+fn completion_labels(client: &mut Client, position: Value) -> Vec<String> {
+    let completion = client.request("textDocument/completion", position);
+    completion["result"]
+        .as_array()
+        .expect("list")
+        .iter()
+        .filter_map(|i| i["label"].as_str().map(str::to_string))
+        .collect()
+}
+
 fn at(line: u32, character: u32) -> Value {
     json!({"textDocument": {"uri": URI}, "position": {"line": line, "character": character}})
 }
@@ -156,20 +176,14 @@ fn an_editor_session_gets_diagnostics_hover_definition_completion_fixes_and_form
     );
 
     // Hover over the cell `NEAR` (line 11): the term's shape and where it crosses FAR.
-    let hover = client.request("textDocument/hover", at(11, 7));
-    let text = hover["result"]["contents"]["value"]
-        .as_str()
-        .expect("markdown");
+    let text = hover_text(&mut client, at(11, 7));
     assert!(
         text.contains("sigmoid(slope -8, inflection 0.6)") && text.contains("crosses `FAR` at 1.0"),
         "{text}"
     );
 
     // Hover over a row's label: the rule in words.
-    let hover = client.request("textDocument/hover", at(11, 4));
-    let text = hover["result"]["contents"]["value"]
-        .as_str()
-        .expect("markdown");
+    let text = hover_text(&mut client, at(11, 4));
     assert!(
         text.contains("rule `1` of `go`**: if d is NEAR then u is S"),
         "{text}"
@@ -194,22 +208,8 @@ fn an_editor_session_gets_diagnostics_hover_definition_completion_fixes_and_form
     );
 
     // Completion in a table cell: the column variable's terms.
-    let completion = client.request("textDocument/completion", at(12, 7));
-    let labels: Vec<&str> = completion["result"]
-        .as_array()
-        .expect("list")
-        .iter()
-        .filter_map(|i| i["label"].as_str())
-        .collect();
-    assert_eq!(labels, ["NEAR", "FAR"]);
-    let completion = client.request("textDocument/completion", at(12, 15));
-    let labels: Vec<&str> = completion["result"]
-        .as_array()
-        .expect("list")
-        .iter()
-        .filter_map(|i| i["label"].as_str())
-        .collect();
-    assert_eq!(labels, ["S", "L"]);
+    assert_eq!(completion_labels(&mut client, at(12, 7)), ["NEAR", "FAR"]);
+    assert_eq!(completion_labels(&mut client, at(12, 15)), ["S", "L"]);
 
     // Formatting: one edit with `bbfm fmt`'s text.
     let messy = fixed.replace("  NEAR = sigmoid(-8, 0.6)", "NEAR=sigmoid(-8,0.6)");
