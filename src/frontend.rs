@@ -11,6 +11,8 @@ use crate::ir::{Controller, lower};
 use crate::source::{SourceFile, Span};
 use crate::syntax::parse;
 
+pub mod import;
+
 /// What the front end made of a file.
 #[derive(Debug)]
 pub struct Analysis {
@@ -144,4 +146,28 @@ pub fn build_as(
     }
     let tables = compile(&analysis.controller);
     Ok((analysis.controller, tables))
+}
+
+/// Front-end diagnostics and lint findings of one file.
+pub fn lint_file(source: &SourceFile, options: &crate::lint::Options) -> Vec<Diagnostic> {
+    let analysis = analyse_as(source, Format::of(&source.name));
+    // Errors first: they explain many warnings, which are left out (`lint::without_explained`).
+    let (mut diagnostics, front_end_warnings): (Vec<Diagnostic>, Vec<Diagnostic>) = analysis
+        .diagnostics
+        .iter()
+        .cloned()
+        .partition(Diagnostic::is_error);
+    let mut findings = front_end_warnings;
+    if let Some(tables) = compile_for_lint(&analysis) {
+        let found = crate::lint::lint(&analysis.controller, &tables, options);
+        findings.extend(crate::lint::without_explained(
+            &analysis.controller,
+            &diagnostics,
+            found,
+        ));
+    }
+    diagnostic::sort(&mut diagnostics);
+    diagnostic::sort(&mut findings);
+    diagnostics.extend(findings);
+    diagnostics
 }

@@ -198,7 +198,7 @@ fn rows(tables: &Tables, path: &std::path::Path) -> Result<Vec<Vec<f64>>, u8> {
     let names: Vec<String> = tables.inputs.iter().map(|i| i.name.clone()).collect();
     let outputs: Vec<String> = tables.outputs.iter().map(|o| o.name.clone()).collect();
     match super::table_input::parse(&source, &names, &outputs, Layout::of(path)) {
-        Ok(table) => Ok(table.rows),
+        Ok(table) => Ok(table.rows().map(<[f64]>::to_vec).collect()),
         Err(diagnostics) => {
             report(&source, &diagnostics);
             Err(INPUT_ERRORS)

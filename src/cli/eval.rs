@@ -1,9 +1,10 @@
 //! `bbfm eval FILE --set NAME=VALUE ... [--json] [--trace]` and
 //! `bbfm eval FILE --csv INPUTS.csv`.
 
-use super::files::{format_value, load_with, parse_profile, read_source, report};
+use super::files::{ExactWriter, format_value, load_with, parse_profile, read_source, report};
 use super::table_input::Layout;
 use super::{INPUT_ERRORS, OK, USAGE};
+use crate::engine::batch::{self, Column, NanRows};
 use crate::engine::{BlendTrace, Engine, StageOutcome, Trace};
 use crate::fuzzy::{Combine, Vocabulary};
 
@@ -303,56 +304,97 @@ fn run_csv(engine: &mut Engine, path: &Path) -> u8 {
         Ok(source) => source,
         Err(code) => return code,
     };
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    let written = decide_table(engine, &source, Layout::of(path), &mut out);
+    let _ = std::io::Write::flush(&mut out);
+    match written {
+        Ok(()) => OK,
+        Err(TableFailure::Diagnostics(diagnostics)) => {
+            report(&source, &diagnostics);
+            INPUT_ERRORS
+        }
+        Err(TableFailure::Batch(error)) => {
+            fail!("{}: {error}", source.name);
+            INPUT_ERRORS
+        }
+        // A closed pipe (`| head`) is not an error of the input.
+        Err(TableFailure::Write(_)) => OK,
+    }
+}
+
+/// Why a table was not decided.
+#[derive(Debug)]
+pub enum TableFailure {
+    /// The table's errors (every bad cell, with its line and column).
+    Diagnostics(Vec<crate::diagnostic::Diagnostic>),
+    Batch(batch::BatchError),
+    Write(std::io::Error),
+}
+
+/// `bbfm eval --csv`: one decision per row of a CSV (or `.fld`) table,
+/// written as a table of inputs and outputs. The inputs are written as the
+/// file gives them and the outputs as the shortest text that reads back to
+/// the same bits, so the output equals `engine::batch` on the same rows
+/// exactly (the Python package's `decide_many`).
+pub fn decide_table(
+    engine: &mut Engine,
+    source: &crate::source::SourceFile,
+    layout: Layout,
+    out: &mut impl std::io::Write,
+) -> Result<(), TableFailure> {
     let names: Vec<String> = engine
         .tables()
         .inputs
         .iter()
         .map(|i| i.name.clone())
         .collect();
-    let layout = Layout::of(path);
     let outputs: Vec<String> = engine
         .tables()
         .outputs
         .iter()
         .map(|o| o.name.clone())
         .collect();
-    let table = match super::table_input::parse(&source, &names, &outputs, layout) {
-        Ok(table) => table,
-        Err(diagnostics) => {
-            report(&source, &diagnostics);
-            return INPUT_ERRORS;
-        }
-    };
-    let mut text = String::new();
+    let table = super::table_input::parse(source, &names, &outputs, layout)
+        .map_err(TableFailure::Diagnostics)?;
+    let columns: Vec<Column> = (0..table.width)
+        .map(|i| Column::of_table(&table.values, table.width, i))
+        .collect();
+    let mut decided = vec![0.0; table.rows * outputs.len()];
+    // The parser refuses NaN cells, so no row is left undecided.
+    batch::decide(engine, &columns, table.rows, NanRows::Refuse, &mut decided)
+        .map_err(TableFailure::Batch)?;
+    let separator = layout.separator().as_bytes();
     let header: Vec<&str> = table
         .columns
         .iter()
         .map(|&c| names[c].as_str())
         .chain(outputs.iter().map(String::as_str))
         .collect();
-    let _ = writeln!(text, "{}", header.join(layout.separator()));
-    for row in &table.rows {
-        let decision = match engine.decide(row) {
-            Ok(decision) => decision,
-            Err(error) => {
-                fail!("{}: {error}", source.name);
-                return INPUT_ERRORS;
+    let mut line: Vec<u8> = header.join(layout.separator()).into_bytes();
+    line.push(b'\n');
+    let mut number = ExactWriter::new();
+    for r in 0..table.rows {
+        for (k, field) in table.input_fields(source, layout, r).enumerate() {
+            if k > 0 {
+                line.extend_from_slice(separator);
             }
-        };
-        let cells: Vec<String> = table
-            .columns
-            .iter()
-            .map(|&c| format_value(row[c]))
-            .chain(decision.iter().map(|v| match layout {
+            line.extend_from_slice(field.as_bytes());
+        }
+        for o in 0..outputs.len() {
+            line.extend_from_slice(separator);
+            match decided[o * table.rows + r] {
                 // fuzzylite writes an output that nothing fired as `nan`.
-                Layout::Fld if v.is_nan() => "nan".to_string(),
-                _ => format_value(*v),
-            }))
-            .collect();
-        let _ = writeln!(text, "{}", cells.join(layout.separator()));
+                v if v.is_nan() && layout == Layout::Fld => line.extend_from_slice(b"nan"),
+                v => number.write(&mut line, v),
+            }
+        }
+        line.push(b'\n');
+        if line.len() >= 1 << 15 {
+            out.write_all(&line).map_err(TableFailure::Write)?;
+            line.clear();
+        }
     }
-    out!("{text}");
-    OK
+    out.write_all(&line).map_err(TableFailure::Write)
 }
 
 #[cfg(test)]

@@ -12,30 +12,36 @@ use std::path::{Path, PathBuf};
 /// The largest input file bbfm reads.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
-/// A file's text, or the exit code after reporting why it could not be had.
-/// A file that is not UTF-8 is reported as a diagnostic at its first bad byte.
-pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
+/// Why a file's text could not be had.
+#[derive(Debug)]
+pub enum ReadFailure {
+    /// Not a regular file, too large, or an I/O error: the message says which.
+    Unreadable(String),
+    /// Not UTF-8: a diagnostic at the first bad byte, in the file read lossily.
+    NotUtf8(SourceFile, Vec<Diagnostic>),
+}
+
+/// A file's text, or why it could not be had (nothing printed; the Python
+/// package reads files through this too). A UTF-8 byte order mark is dropped.
+pub fn read_text(path: &Path) -> Result<SourceFile, ReadFailure> {
     let name = path.display().to_string();
     // Only regular files of sane size: /dev/zero or a FIFO must not hang the run.
     match std::fs::metadata(path) {
         Ok(meta) if !meta.is_file() => {
-            fail!("cannot read `{name}`: not a regular file");
-            return Err(USAGE);
+            return Err(ReadFailure::Unreadable(format!(
+                "cannot read `{name}`: not a regular file"
+            )));
         }
         Ok(meta) if meta.len() > MAX_FILE_BYTES => {
-            fail!(
+            return Err(ReadFailure::Unreadable(format!(
                 "cannot read `{name}`: {} bytes, more than the {MAX_FILE_BYTES} bbfm reads",
                 meta.len()
-            );
-            return Err(USAGE);
+            )));
         }
         _ => {}
     }
-    let mut bytes = std::fs::read(path).map_err(|error| {
-        fail!("cannot read `{name}`: {error}");
-        USAGE
-    })?;
-    // A UTF-8 byte order mark is not part of the text.
+    let mut bytes = std::fs::read(path)
+        .map_err(|error| ReadFailure::Unreadable(format!("cannot read `{name}`: {error}")))?;
     if bytes.starts_with(&[0xEF, 0xBB, 0xBF]) {
         bytes.drain(..3);
     }
@@ -45,10 +51,27 @@ pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
             let at = error.utf8_error().valid_up_to();
             let lossy = String::from_utf8_lossy(error.as_bytes()).into_owned();
             let file = SourceFile::new(name, lossy);
-            report(&file, &[Problem::NotUtf8.at(Span::new(at, at + 1))]);
-            Err(INPUT_ERRORS)
+            Err(ReadFailure::NotUtf8(
+                file,
+                vec![Problem::NotUtf8.at(Span::new(at, at + 1))],
+            ))
         }
     }
+}
+
+/// A file's text, or the exit code after reporting why it could not be had.
+/// A file that is not UTF-8 is reported as a diagnostic at its first bad byte.
+pub fn read_source(path: &Path) -> Result<SourceFile, u8> {
+    read_text(path).map_err(|failure| match failure {
+        ReadFailure::Unreadable(message) => {
+            fail!("{message}");
+            USAGE
+        }
+        ReadFailure::NotUtf8(file, diagnostics) => {
+            report(&file, &diagnostics);
+            INPUT_ERRORS
+        }
+    })
 }
 
 /// Prints diagnostics and their summary to stderr.
@@ -62,24 +85,87 @@ pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
     }
 }
 
-/// Reads, checks and compiles a rule file; reports and returns the exit code on failure.
-pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
-    let source = read_source(path)?;
-    match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
-        // `check` only warns; a command that runs the controller refuses it.
-        Ok((controller, tables)) => match crate::check::not_a_controller(&controller) {
-            Some(missing) => {
-                let error = Problem::NotAController { missing }.at(Span::new(0, 0));
-                report(&source, &[error]);
-                Err(INPUT_ERRORS)
-            }
-            None => Ok((source, controller, tables)),
-        },
-        Err(diagnostics) => {
-            report(&source, &diagnostics);
-            Err(INPUT_ERRORS)
+/// Why a controller could not be loaded.
+#[derive(Debug)]
+pub enum LoadFailure {
+    /// Not a regular file, too large, or an I/O error: the message says which.
+    Unreadable(String),
+    /// A fusion or profile that does not apply: the message says why.
+    Usage(String),
+    /// The file's diagnostics (errors among them).
+    Diagnostics(SourceFile, Vec<Diagnostic>),
+}
+
+impl From<ReadFailure> for LoadFailure {
+    fn from(failure: ReadFailure) -> Self {
+        match failure {
+            ReadFailure::Unreadable(message) => LoadFailure::Unreadable(message),
+            ReadFailure::NotUtf8(file, diagnostics) => LoadFailure::Diagnostics(file, diagnostics),
         }
     }
+}
+
+impl LoadFailure {
+    /// Reports the failure and gives the exit code.
+    fn report(self) -> u8 {
+        match self {
+            LoadFailure::Unreadable(message) | LoadFailure::Usage(message) => {
+                fail!("{message}");
+                USAGE
+            }
+            LoadFailure::Diagnostics(file, diagnostics) => {
+                report(&file, &diagnostics);
+                INPUT_ERRORS
+            }
+        }
+    }
+}
+
+/// Reads, checks and compiles a rule file (any format `frontend` reads),
+/// with another tool's conventions (`profile`) and the file's named fusion
+/// `fusion` instead of its default; prints nothing.
+pub fn load_controller(
+    path: &Path,
+    fusion: Option<&str>,
+    profile: Option<Profile>,
+) -> Result<(SourceFile, Controller, Tables), LoadFailure> {
+    load_text(read_text(path)?, path, fusion, profile)
+}
+
+/// `load_controller` on a file's text already read (`path` names it in messages).
+pub fn load_text(
+    source: SourceFile,
+    path: &Path,
+    fusion: Option<&str>,
+    profile: Option<Profile>,
+) -> Result<(SourceFile, Controller, Tables), LoadFailure> {
+    let (mut controller, mut tables) =
+        match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
+            Ok(built) => built,
+            Err(diagnostics) => return Err(LoadFailure::Diagnostics(source, diagnostics)),
+        };
+    // `check` only warns; a command that runs the controller refuses it.
+    if let Some(missing) = crate::check::not_a_controller(&controller) {
+        let error = Problem::NotAController { missing }.at(Span::new(0, 0));
+        return Err(LoadFailure::Diagnostics(source, vec![error]));
+    }
+    if let Some(profile) = profile {
+        profile_applies(path, &controller, profile).map_err(LoadFailure::Usage)?;
+        crate::interchange::profile::apply(profile, &mut controller);
+        tables = crate::compile::compile(&controller);
+    }
+    if let Some(name) = fusion {
+        controller
+            .select_fusion(name)
+            .map_err(|message| LoadFailure::Usage(format!("{}: {message}", path.display())))?;
+        tables = crate::compile::compile(&controller);
+    }
+    Ok((source, controller, tables))
+}
+
+/// Reads, checks and compiles a rule file; reports and returns the exit code on failure.
+pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
+    load_controller(path, None, None).map_err(LoadFailure::report)
 }
 
 /// `--tolerance T`: a number of at least 0.
@@ -99,17 +185,30 @@ pub fn parse_profile(name: &str) -> Result<Profile, String> {
 /// Applies `profile` to an imported engine; a controller without the
 /// aggregate fusion has no conventions to change, which is a usage error.
 pub fn apply_profile(path: &Path, controller: &mut Controller, profile: Profile) -> Result<(), u8> {
-    if !matches!(controller.fusion, crate::ir::Fusion::Aggregate { .. }) {
-        fail!(
-            "{}: `--profile {}` sets the conventions of an imported engine (the aggregate fusion); this controller's fusion is {}",
-            path.display(),
-            profile.name(),
-            controller.fusion.strategy()
-        );
+    if let Err(message) = profile_applies(path, controller, profile) {
+        fail!("{message}");
         return Err(USAGE);
     }
     crate::interchange::profile::apply(profile, controller);
     Ok(())
+}
+
+/// Whether `profile` has conventions to change in `controller` (an imported
+/// engine's aggregate fusion), or the message saying why not.
+pub fn profile_applies(
+    path: &Path,
+    controller: &Controller,
+    profile: Profile,
+) -> Result<(), String> {
+    if matches!(controller.fusion, crate::ir::Fusion::Aggregate { .. }) {
+        return Ok(());
+    }
+    Err(format!(
+        "{}: `--profile {}` sets the conventions of an imported engine (the aggregate fusion); this controller's fusion is {}",
+        path.display(),
+        profile.name(),
+        controller.fusion.strategy()
+    ))
 }
 
 /// `load`, with another tool's conventions (`profile`) and the file's named
@@ -120,24 +219,7 @@ pub fn load_with(
     fusion: Option<&str>,
     profile: Option<Profile>,
 ) -> Result<(SourceFile, Controller, Tables), u8> {
-    let (source, mut controller, mut tables) = load(path)?;
-    if let Some(profile) = profile {
-        apply_profile(path, &mut controller, profile)?;
-        tables = crate::compile::compile(&controller);
-    }
-    let Some(name) = fusion else {
-        return Ok((source, controller, tables));
-    };
-    match controller.select_fusion(name) {
-        Ok(()) => {
-            let tables = crate::compile::compile(&controller);
-            Ok((source, controller, tables))
-        }
-        Err(message) => {
-            fail!("{}: {message}", path.display());
-            Err(USAGE)
-        }
-    }
+    load_controller(path, fusion, profile).map_err(LoadFailure::report)
 }
 
 /// A value for text output: at most 10 decimals, trailing zeros trimmed.
@@ -150,6 +232,43 @@ pub fn format_value(value: f64) -> String {
     }
 }
 
+/// Writes numbers as the shortest text that reads back to the same bits
+/// (`bbfm eval --csv`: its output must equal a batch decided elsewhere bit
+/// for bit): `0.1`, `4` (not `4.0`), `1e-7`, `NaN`, `inf`.
+pub struct ExactWriter {
+    buffer: zmij::Buffer,
+}
+
+impl ExactWriter {
+    pub fn new() -> ExactWriter {
+        ExactWriter {
+            buffer: zmij::Buffer::new(),
+        }
+    }
+
+    pub fn write(&mut self, out: &mut Vec<u8>, value: f64) {
+        if !value.is_finite() {
+            let text = if value.is_nan() {
+                "NaN"
+            } else if value > 0.0 {
+                "inf"
+            } else {
+                "-inf"
+            };
+            out.extend_from_slice(text.as_bytes());
+            return;
+        }
+        let text = self.buffer.format_finite(value);
+        out.extend_from_slice(text.strip_suffix(".0").unwrap_or(text).as_bytes());
+    }
+}
+
+impl Default for ExactWriter {
+    fn default() -> Self {
+        ExactWriter::new()
+    }
+}
+
 /// Every `*.toml` file directly in `folder`, sorted: the scenarios of a world
 /// folder (`scenarios/`, a generated set).
 pub fn toml_files_in(folder: &Path) -> std::io::Result<Vec<PathBuf>> {
@@ -159,4 +278,34 @@ pub fn toml_files_in(folder: &Path) -> std::io::Result<Vec<PathBuf>> {
         .collect();
     found.sort();
     Ok(found)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ExactWriter;
+
+    #[test]
+    fn exact_numbers_read_back_to_the_same_bits() {
+        let mut writer = ExactWriter::new();
+        let mut noise = crate::rng::Noise::new(3);
+        let mut values = vec![0.0, -0.0, 4.0, 0.1, 1e-7, -2.5e300, f64::MIN_POSITIVE, 1e21];
+        values.extend((0..1000).map(|_| (noise.uniform() - 0.5) * 10f64.powi(7)));
+        for value in values {
+            let mut out = Vec::new();
+            writer.write(&mut out, value);
+            let text = String::from_utf8(out).expect("ascii");
+            let back: f64 = text.parse().expect("a number");
+            assert_eq!(back.to_bits(), value.to_bits(), "{value} written as {text}");
+            assert!(!text.ends_with(".0"), "{text}");
+        }
+        let mut out = Vec::new();
+        for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 4.0, 1e-7] {
+            writer.write(&mut out, value);
+            out.push(b' ');
+        }
+        assert_eq!(
+            String::from_utf8(out).expect("ascii"),
+            "NaN inf -inf 4 1e-7 "
+        );
+    }
 }

@@ -39,57 +39,7 @@ enum Format {
 
 /// The options from the arguments, or a message naming the unknown lint.
 fn options(args: &LintArgs) -> Result<Options, String> {
-    let mut options = Options {
-        max_findings: Some(args.max_findings),
-        ..Options::default()
-    };
-    let mut set = |codes: &[String], level: Level| -> Result<(), String> {
-        for code in codes {
-            if level == Level::Deny && code == "warnings" {
-                options.deny_warnings = true;
-                continue;
-            }
-            let lint = lint::find(code).ok_or_else(|| {
-                let names = lint::LINTS.iter().map(|l| l.name);
-                match crate::suggest::closest(code, names) {
-                    Some(near) => format!("`{code}` is not a lint; did you mean `{near}`?"),
-                    None => format!(
-                        "`{code}` is not a lint; `bbfm explain L001` ... `L019` describe them"
-                    ),
-                }
-            })?;
-            options.overrides.push((lint.code, level));
-        }
-        Ok(())
-    };
-    set(&args.allow, Level::Allow)?;
-    set(&args.warn, Level::Warn)?;
-    set(&args.deny, Level::Deny)?;
-    Ok(options)
-}
-
-/// Front-end diagnostics and lint findings of one file.
-pub fn lint_file(source: &SourceFile, options: &Options) -> Vec<Diagnostic> {
-    let analysis = crate::frontend::analyse_as(source, crate::frontend::Format::of(&source.name));
-    // Errors first: they explain many warnings, which are left out (`lint::without_explained`).
-    let (mut diagnostics, front_end_warnings): (Vec<Diagnostic>, Vec<Diagnostic>) = analysis
-        .diagnostics
-        .iter()
-        .cloned()
-        .partition(Diagnostic::is_error);
-    let mut findings = front_end_warnings;
-    if let Some(tables) = crate::frontend::compile_for_lint(&analysis) {
-        let found = lint::lint(&analysis.controller, &tables, options);
-        findings.extend(lint::without_explained(
-            &analysis.controller,
-            &diagnostics,
-            found,
-        ));
-    }
-    crate::diagnostic::sort(&mut diagnostics);
-    crate::diagnostic::sort(&mut findings);
-    diagnostics.extend(findings);
-    diagnostics
+    Options::with_levels(&args.allow, &args.warn, &args.deny, Some(args.max_findings))
 }
 
 pub fn run(args: &LintArgs) -> u8 {
@@ -110,7 +60,7 @@ pub fn run(args: &LintArgs) -> u8 {
                 continue;
             }
         };
-        let diagnostics = lint_file(&source, &options);
+        let diagnostics = crate::frontend::lint_file(&source, &options);
         if diagnostics.iter().any(|d| d.severity == Severity::Error) {
             code = code.max(INPUT_ERRORS);
         }

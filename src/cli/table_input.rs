@@ -11,8 +11,42 @@ use crate::source::{SourceFile, Span};
 pub struct InputTable {
     /// Column order of the file, as indices of the controller's inputs.
     pub columns: Vec<usize>,
+    /// Row-major: `width` values per row, in the controller's input order.
+    pub values: Vec<f64>,
+    /// The controller's input count.
+    pub width: usize,
+    /// How many rows the file has.
+    pub rows: usize,
+    /// Each row's line in the file (without its line break).
+    pub lines: Vec<std::ops::Range<usize>>,
+    /// Per column of the file, whether it is an input (not a skipped `.fld` output).
+    pub echoed: Vec<bool>,
+}
+
+impl InputTable {
     /// Each row in the controller's input order.
-    pub rows: Vec<Vec<f64>>,
+    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
+        (0..self.rows).map(|r| &self.values[r * self.width..][..self.width])
+    }
+
+    /// Row `row`'s input fields as the file writes them (each the text its
+    /// value was read from, so exact), in the file's column order.
+    pub fn input_fields<'a>(
+        &'a self,
+        file: &'a SourceFile,
+        layout: Layout,
+        row: usize,
+    ) -> impl Iterator<Item = &'a str> {
+        let text = &file.text[self.lines[row].clone()];
+        let pieces: Box<dyn Iterator<Item = &str>> = match layout {
+            Layout::Csv => Box::new(text.split(',').map(str::trim)),
+            Layout::Fld => Box::new(text.split_whitespace()),
+        };
+        pieces
+            .zip(&self.echoed)
+            .filter(|(_, echoed)| **echoed)
+            .map(|(piece, _)| piece)
+    }
 }
 
 /// How the table is written.
@@ -93,8 +127,12 @@ pub fn parse(
     let header = fields(file, header_line, layout);
     let skipped = |name: &str| layout == Layout::Fld && outputs.iter().any(|o| o == name);
     let mut columns = Vec::new();
+    // Per column of the file, the input it fills (None: skipped or unknown).
+    let mut targets = Vec::with_capacity(header.len());
     for (name, span) in &header {
-        match inputs.iter().position(|i| i == name) {
+        let position = inputs.iter().position(|i| i == name);
+        targets.push(position.filter(|index| !columns.contains(index)));
+        match position {
             None if skipped(name) => {}
             Some(index) if !columns.contains(&index) => columns.push(index),
             Some(_) => diagnostics.push(
@@ -124,47 +162,78 @@ pub fn parse(
                 .at(Span::new(header_range.start, header_range.end)),
         );
     }
-    let mut rows = Vec::new();
+    let width = inputs.len();
+    let mut values = Vec::new();
+    let mut rows = 0;
+    let mut row_lines = Vec::new();
+    let base = file.text.as_ptr() as usize;
+    // A field's span from where its text sits in the file (fields are slices of it).
+    let span_of = |text: &str| {
+        let at = text.as_ptr() as usize - base;
+        Span::new(at, at + text.len())
+    };
     for line in lines {
-        let cells = fields(file, line, layout);
-        if cells.len() != header.len() {
-            let range = file.line_range(line);
+        let range = file.line_range(line);
+        let text = &file.text[range.clone()];
+        let found = match layout {
+            Layout::Csv => text.bytes().filter(|&b| b == b',').count() + 1,
+            Layout::Fld => text.split_whitespace().count(),
+        };
+        if found != header.len() {
             diagnostics.push(
                 Problem::RowWidth {
                     expected: header.len(),
-                    found: cells.len(),
+                    found,
                 }
                 .at(Span::new(range.start, range.end)),
             );
             continue;
         }
-        let mut row = vec![f64::NAN; inputs.len()];
-        for (k, (text, span)) in cells.iter().enumerate() {
+        let row_start = values.len();
+        values.resize(row_start + width, f64::NAN);
+        let row = &mut values[row_start..];
+        let mut cell = |k: usize, text: &str| {
             if skipped(header[k].0) {
-                continue;
+                return;
             }
-            let value: Option<f64> = text.parse().ok().filter(|v: &f64| !v.is_nan());
-            match (
-                value,
-                header
-                    .get(k)
-                    .and_then(|(name, _)| inputs.iter().position(|i| i == name)),
-            ) {
-                (Some(v), Some(index)) => row[index] = v,
-                (None, _) => diagnostics.push(
+            match text.parse::<f64>().ok().filter(|v| !v.is_nan()) {
+                Some(v) => {
+                    if let Some(index) = targets[k] {
+                        row[index] = v;
+                    }
+                }
+                None => diagnostics.push(
                     Problem::BadValue {
                         column: header[k].0.to_string(),
                         text: text.to_string(),
                     }
-                    .at(*span),
+                    .at(span_of(text)),
                 ),
-                (Some(_), None) => {}
             }
+        };
+        match layout {
+            Layout::Csv => text
+                .split(',')
+                .enumerate()
+                .for_each(|(k, piece)| cell(k, piece.trim())),
+            Layout::Fld => text
+                .split_whitespace()
+                .enumerate()
+                .for_each(|(k, piece)| cell(k, piece)),
         }
-        rows.push(row);
+        rows += 1;
+        row_lines.push(range);
     }
     if diagnostics.is_empty() {
-        Ok(InputTable { columns, rows })
+        let echoed = header.iter().map(|(name, _)| !skipped(name)).collect();
+        Ok(InputTable {
+            columns,
+            values,
+            width,
+            rows,
+            lines: row_lines,
+            echoed,
+        })
     } else {
         Err(diagnostics)
     }

@@ -14,6 +14,7 @@
 //! from unimodal term tables (`unimodal`) and never builds the sets.
 
 mod aggregate;
+pub mod batch;
 mod blend;
 mod footprint;
 mod fusion;

@@ -270,6 +270,43 @@ pub struct Options {
 }
 
 impl Options {
+    /// Options with `allow`, `warn` and `deny` lints (codes or names; `deny`
+    /// may say `warnings`, turning every warning into an error), later lists
+    /// winning; or a message naming an unknown lint (with a did-you-mean).
+    pub fn with_levels(
+        allow: &[String],
+        warn: &[String],
+        deny: &[String],
+        max_findings: Option<usize>,
+    ) -> Result<Options, String> {
+        let mut options = Options {
+            max_findings,
+            ..Options::default()
+        };
+        for (codes, level) in [
+            (allow, Level::Allow),
+            (warn, Level::Warn),
+            (deny, Level::Deny),
+        ] {
+            for code in codes {
+                if level == Level::Deny && code == "warnings" {
+                    options.deny_warnings = true;
+                    continue;
+                }
+                let lint = find(code).ok_or_else(|| {
+                    match crate::suggest::closest(code, LINTS.iter().map(|l| l.name)) {
+                        Some(near) => format!("`{code}` is not a lint; did you mean `{near}`?"),
+                        None => format!(
+                            "`{code}` is not a lint; `bbfm explain L001` ... `L019` describe them"
+                        ),
+                    }
+                })?;
+                options.overrides.push((lint.code, level));
+            }
+        }
+        Ok(options)
+    }
+
     fn level(&self, lint: &Lint) -> Level {
         let level = self
             .overrides

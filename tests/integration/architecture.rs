@@ -67,6 +67,7 @@ const MAY_IMPORT: &[(&str, &[&str])] = &[
             "check",
             "compile",
             "interchange",
+            "lint",
             "diagnostic",
             "source",
         ],

@@ -177,7 +177,7 @@ fn controller_file(source: &SourceFile, format: Format) -> Result<(), String> {
         max_findings: Some(crate::lint::MAX_FINDINGS),
         ..Options::default()
     };
-    shown(source, &crate::cli::lint::lint_file(source, &options));
+    shown(source, &crate::frontend::lint_file(source, &options));
     if analysis.has_errors() {
         return Ok(());
     }
@@ -202,7 +202,7 @@ fn controller_file(source: &SourceFile, format: Format) -> Result<(), String> {
             let mut conventions = controller.clone();
             profile::apply(profile, &mut conventions);
             decisions(&compile(&conventions))?;
-            crate::cli::import::fix_resolutions(&mut conventions);
+            crate::frontend::import::fix_resolutions(&mut conventions);
             import(&conventions, profile.name())?;
         }
     }
@@ -220,7 +220,7 @@ fn import(controller: &Controller, profile: &str) -> Result<(), String> {
     let Ok(text) = bbfm_text::write(controller, "Fuzzed.") else {
         return Ok(());
     };
-    crate::cli::import::reads_back(controller, &text).map_err(|difference| {
+    crate::frontend::import::reads_back(controller, &text).map_err(|difference| {
         format!(
             "internal: import{profile} writes a rule file that does not read back ({difference})"
         )
@@ -359,7 +359,7 @@ fn table_file(source: &SourceFile, layout: Layout, paper: &Tables) -> Result<(),
     match table_input::parse(source, &inputs, &outputs, layout) {
         Ok(table) => {
             let mut engine = Engine::new(paper.clone());
-            for row in table.rows.iter().take(10_000) {
+            for row in table.rows().take(10_000) {
                 std::hint::black_box(engine.decide(row).map(<[f64]>::to_vec).ok());
             }
         }

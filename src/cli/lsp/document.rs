@@ -26,7 +26,7 @@ impl Document {
     pub fn new(name: &str, text: String) -> Document {
         let source = SourceFile::new(name, text);
         let format = Format::of(name);
-        let diagnostics = super::super::lint::lint_file(&source, &crate::lint::Options::default());
+        let diagnostics = crate::frontend::lint_file(&source, &crate::lint::Options::default());
         let analysis = crate::frontend::analyse_as(&source, format);
         let rules = crate::frontend::compile_for_lint(&analysis)
             .map(|tables| crate::inspect::rules::all(&tables))

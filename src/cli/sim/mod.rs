@@ -12,8 +12,8 @@ use super::{INPUT_ERRORS, OK, USAGE};
 use crate::sim::controller::Controller;
 use crate::sim::run::{Run, run_recording};
 use crate::sim::scenario::{self, Scenario};
+use crate::sim::sweep;
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The most runs one command may ask for per scenario.
@@ -83,15 +83,8 @@ pub fn load_controller(spec: &str) -> Result<SimController, u8> {
     resolve(spec).map(|r| r.controller)
 }
 
-/// The first runs of each scenario keep their steps for the figures and the
-/// first run's trace; the others keep only their metrics, so that 100,000
-/// runs do not hold 100,000 traces in memory.
-pub const RECORDED_RUNS: u64 = 30;
-
-/// Every run of every scenario, in parallel across runs, with a progress bar
-/// on a terminal. Each run's result depends only on its scenario and seed, so
-/// the results are the same whatever the number of threads. `record_all`
-/// keeps every run's steps (for `--trace`).
+/// Every run of every scenario (`sim::sweep::run_all`), with a progress bar
+/// on a terminal. `record_all` keeps every run's steps (for `--trace`).
 pub fn run_all<C: Controller + Clone + Send + Sync>(
     scenarios: &[Scenario],
     controller: &C,
@@ -105,27 +98,13 @@ pub fn run_all<C: Controller + Clone + Send + Sync>(
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} ({msg})")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let results = scenarios
-        .iter()
-        .map(|scenario| {
+    let done = |scenario: &Scenario| {
+        if progress.message() != scenario.name {
             progress.set_message(scenario.name.clone());
-            let count = runs.unwrap_or(scenario.runs);
-            let base = seed.unwrap_or(scenario.seed);
-            (0..count as u64)
-                .into_par_iter()
-                .map_init(
-                    || controller.clone(),
-                    |controller, k| {
-                        let seed = base.wrapping_add(k);
-                        let record = record_all || k < RECORDED_RUNS;
-                        let result = run_recording(scenario, controller, seed, record);
-                        progress.inc(1);
-                        (seed, result)
-                    },
-                )
-                .collect()
-        })
-        .collect();
+        }
+        progress.inc(1);
+    };
+    let results = sweep::run_all(scenarios, controller, runs, seed, record_all, &done);
     progress.finish_and_clear();
     results
 }

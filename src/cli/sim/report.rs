@@ -4,48 +4,17 @@
 use crate::sim::plot::{self, Paths, Velocities};
 use crate::sim::run::Run;
 use crate::sim::scenario::Scenario;
-use crate::sim::summary::{Stat, Summary, summarise};
+use crate::sim::summary::{Stat, Summary};
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// `bbfm sim --json`'s text.
 pub fn json(scenarios: &[Scenario], results: &[Vec<(u64, Run)>], summaries: &[Summary]) -> String {
-    let runs: Vec<serde_json::Value> = scenarios
-        .iter()
-        .zip(results)
-        .flat_map(|(s, runs)| {
-            runs.iter().map(move |(seed, r)| {
-                serde_json::json!({
-                    "scenario": s.name,
-                    "seed": seed,
-                    "outcome": r.outcome,
-                    "distance_m": r.distance_m,
-                    "time_s": r.time_s,
-                    "smoothness_deg": r.smoothness_deg,
-                    "target_error_m": r.target_error_m,
-                    "u_avg": r.u_avg,
-                    "min_clearance_m": r.min_clearance_m,
-                    "narrowed_share": r.narrowed_share.iter().map(|(b, v)| (b.clone(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
-                })
-            })
-        })
-        .collect();
-    serde_json::to_string_pretty(&serde_json::json!({ "runs": runs, "summary": summaries }))
+    serde_json::to_string_pretty(&crate::sim::sweep::json(scenarios, results, summaries))
         .unwrap_or_default()
 }
 
-/// One summary per scenario.
-pub fn summaries(scenarios: &[Scenario], results: &[Vec<(u64, Run)>]) -> Vec<Summary> {
-    scenarios
-        .iter()
-        .zip(results)
-        .map(|(s, runs)| {
-            summarise(
-                &s.name,
-                &runs.iter().map(|(_, r)| r.clone()).collect::<Vec<_>>(),
-            )
-        })
-        .collect()
-}
+pub use crate::sim::sweep::summaries;
 
 fn plus_minus(s: &Stat) -> String {
     format!("{:.2} +- {:.2}", s.mean, s.std)

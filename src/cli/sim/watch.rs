@@ -145,7 +145,7 @@ fn lint_notice(rules: &Path) {
         return;
     };
     let source = crate::source::SourceFile::new(rules.display().to_string(), text);
-    let findings = super::super::lint::lint_file(&source, &crate::lint::Options::default());
+    let findings = crate::frontend::lint_file(&source, &crate::lint::Options::default());
     if findings.is_empty() {
         errln!("[watch] lint: no findings");
         return;

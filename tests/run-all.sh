@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The whole test suite, README's test command: `cargo test` first, then each
+# other suite present, one section per suite. A suite that cannot run here
+# says SKIP; with BBFM_REQUIRE_PYTHON=1 (CI) it fails instead.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== Rust: cargo test =="
+cargo test
+
+echo "== Python: the bbfm package (python/) =="
+python_skip() {
+  if [ "${BBFM_REQUIRE_PYTHON:-}" = 1 ]; then
+    echo "error: the Python tests cannot run: $1" >&2
+    exit 1
+  fi
+  echo "SKIP: the Python tests: $1"
+}
+if ! command -v python3 >/dev/null; then
+  python_skip "no python3"
+elif ! python3 -c "import numpy, pytest" 2>/dev/null; then
+  python_skip "numpy and pytest are needed (pip install numpy pytest)"
+else
+  # A virtual environment of our own that sees the installed packages (numpy,
+  # pytest, ray, the fuzzy libraries); the wheel is built and installed into it.
+  venv=target/python-venv
+  [ -x "$venv/bin/python" ] || python3 -m venv --system-site-packages "$venv"
+  "$venv/bin/python" -m pip install --quiet --force-reinstall --no-deps ./python
+  BBFM_BIN="$PWD/target/debug/bbfm" "$venv/bin/python" -m pytest -rs python/tests
+fi
