@@ -236,13 +236,14 @@ def main(argv) -> int:
 
     fll_inputs = {k: v for k, v in data.items() if k != "e_d"}
     one = {k: [float(x) for x in v[:20000]] for k, v in data.items()}
+    singles = len(one["d_l"])
     figures["bbfm decide (FLL engine, one call per decision)"] = timed(
-        lambda r: same_fll.decide(**{k: one[k][r] for k in INPUTS[:5]}), 20000, args.budget)
+        lambda r: same_fll.decide(**{k: one[k][r] for k in INPUTS[:5]}), singles, args.budget)
     start = time.perf_counter()
     same_fll.decide_many(fll_inputs)
     figures["bbfm decide_many (FLL engine)"] = (time.perf_counter() - start) / rows * 1e6
     figures["bbfm decide (rules/bbfm.bbfm, lexicographic)"] = timed(
-        lambda r: paper.decide(**{k: one[k][r] for k in INPUTS}), 20000, args.budget)
+        lambda r: paper.decide(**{k: one[k][r] for k in INPUTS}), singles, args.budget)
     start = time.perf_counter()
     paper.decide_many(data)
     figures["bbfm decide_many (rules/bbfm.bbfm, lexicographic)"] = (time.perf_counter() - start) / rows * 1e6

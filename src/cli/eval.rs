@@ -374,12 +374,7 @@ pub fn decide_table(
     line.push(b'\n');
     let mut number = ExactWriter::new();
     for r in 0..table.rows {
-        for (k, field) in table.input_fields(source, layout, r).enumerate() {
-            if k > 0 {
-                line.extend_from_slice(separator);
-            }
-            line.extend_from_slice(field.as_bytes());
-        }
+        table.echo(source, layout, r, &mut line);
         for o in 0..outputs.len() {
             line.extend_from_slice(separator);
             match decided[o * table.rows + r] {

@@ -21,12 +21,30 @@ pub struct InputTable {
     pub lines: Vec<std::ops::Range<usize>>,
     /// Per column of the file, whether it is an input (not a skipped `.fld` output).
     pub echoed: Vec<bool>,
+    /// A CSV table none of whose fields has spaces around it: a row's input
+    /// fields, joined by commas, are its line as the file writes it.
+    pub verbatim: bool,
 }
 
 impl InputTable {
     /// Each row in the controller's input order.
     pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
         (0..self.rows).map(|r| &self.values[r * self.width..][..self.width])
+    }
+
+    /// Row `row`'s input fields, joined by `layout`'s separator, onto `out`
+    /// (a verbatim table's line itself).
+    pub fn echo(&self, file: &SourceFile, layout: Layout, row: usize, out: &mut Vec<u8>) {
+        if self.verbatim {
+            out.extend_from_slice(&file.text.as_bytes()[self.lines[row].clone()]);
+            return;
+        }
+        for (k, field) in self.input_fields(file, layout, row).enumerate() {
+            if k > 0 {
+                out.extend_from_slice(layout.separator().as_bytes());
+            }
+            out.extend_from_slice(field.as_bytes());
+        }
     }
 
     /// Row `row`'s input fields as the file writes them (each the text its
@@ -39,13 +57,61 @@ impl InputTable {
     ) -> impl Iterator<Item = &'a str> {
         let text = &file.text[self.lines[row].clone()];
         let pieces: Box<dyn Iterator<Item = &str>> = match layout {
-            Layout::Csv => Box::new(text.split(',').map(str::trim)),
+            Layout::Csv => Box::new(split_commas(text).map(trim)),
             Layout::Fld => Box::new(text.split_whitespace()),
         };
         pieces
             .zip(&self.echoed)
             .filter(|(_, echoed)| **echoed)
             .map(|(piece, _)| piece)
+    }
+}
+
+/// The comma-separated pieces of a line, as `str::split(',')` gives them.
+fn split_commas(text: &str) -> impl Iterator<Item = &str> {
+    let bytes = text.as_bytes();
+    let mut start = 0;
+    let mut done = false;
+    std::iter::from_fn(move || {
+        if done {
+            return None;
+        }
+        let end = next_comma(bytes, start);
+        // A comma is one byte, so both ends are character boundaries.
+        let piece = &text[start..end];
+        done = end == bytes.len();
+        start = end + 1;
+        Some(piece)
+    })
+}
+
+/// The index of the first comma of `bytes` from `start` on, or the length:
+/// eight bytes at a time (a byte equal to `,` is a zero byte of `word ^ COMMAS`,
+/// and the lowest flagged byte is always a true one).
+fn next_comma(bytes: &[u8], mut start: usize) -> usize {
+    const COMMAS: u64 = u64::from_ne_bytes([b','; 8]);
+    const LOW: u64 = u64::from_ne_bytes([0x01; 8]);
+    const HIGH: u64 = u64::from_ne_bytes([0x80; 8]);
+    while let Some(chunk) = bytes.get(start..start + 8) {
+        let word = u64::from_le_bytes(chunk.try_into().unwrap_or([0; 8])) ^ COMMAS;
+        let zero = word.wrapping_sub(LOW) & !word & HIGH;
+        if zero != 0 {
+            return start + (zero.trailing_zeros() / 8) as usize;
+        }
+        start += 8;
+    }
+    bytes[start..]
+        .iter()
+        .position(|&b| b == b',')
+        .map_or(bytes.len(), |at| start + at)
+}
+
+/// `str::trim`, without its character decoding when the ends are ASCII
+/// non-space bytes (every field of a plain CSV file).
+fn trim(piece: &str) -> &str {
+    match (piece.as_bytes().first(), piece.as_bytes().last()) {
+        (Some(&first), Some(&last)) if first.is_ascii_graphic() && last.is_ascii_graphic() => piece,
+        _ => piece.trim(),
     }
 }
 
@@ -106,7 +172,7 @@ pub(super) fn fields(file: &SourceFile, line: usize, layout: Layout) -> Vec<(&st
 }
 
 pub(super) fn is_blank_or_comment(file: &SourceFile, line: usize) -> bool {
-    let text = file.text[file.line_range(line)].trim();
+    let text = trim(&file.text[file.line_range(line)]);
     text.is_empty() || text.starts_with('#')
 }
 
@@ -172,18 +238,29 @@ pub fn parse(
         let at = text.as_ptr() as usize - base;
         Span::new(at, at + text.len())
     };
+    // Each field of the row being read, reused from row to row.
+    let mut pieces: Vec<&str> = Vec::with_capacity(header.len() + 1);
+    // Whether every row can be echoed as the file writes it (see `verbatim`).
+    let mut verbatim = layout == Layout::Csv;
     for line in lines {
         let range = file.line_range(line);
         let text = &file.text[range.clone()];
-        let found = match layout {
-            Layout::Csv => text.bytes().filter(|&b| b == b',').count() + 1,
-            Layout::Fld => text.split_whitespace().count(),
-        };
-        if found != header.len() {
+        pieces.clear();
+        match layout {
+            Layout::Csv => {
+                for piece in split_commas(text) {
+                    let trimmed = trim(piece);
+                    verbatim &= trimmed.len() == piece.len();
+                    pieces.push(trimmed);
+                }
+            }
+            Layout::Fld => pieces.extend(text.split_whitespace()),
+        }
+        if pieces.len() != header.len() {
             diagnostics.push(
                 Problem::RowWidth {
                     expected: header.len(),
-                    found,
+                    found: pieces.len(),
                 }
                 .at(Span::new(range.start, range.end)),
             );
@@ -192,9 +269,9 @@ pub fn parse(
         let row_start = values.len();
         values.resize(row_start + width, f64::NAN);
         let row = &mut values[row_start..];
-        let mut cell = |k: usize, text: &str| {
+        for (k, &text) in pieces.iter().enumerate() {
             if skipped(header[k].0) {
-                return;
+                continue;
             }
             match text.parse::<f64>().ok().filter(|v| !v.is_nan()) {
                 Some(v) => {
@@ -210,16 +287,6 @@ pub fn parse(
                     .at(span_of(text)),
                 ),
             }
-        };
-        match layout {
-            Layout::Csv => text
-                .split(',')
-                .enumerate()
-                .for_each(|(k, piece)| cell(k, piece.trim())),
-            Layout::Fld => text
-                .split_whitespace()
-                .enumerate()
-                .for_each(|(k, piece)| cell(k, piece)),
         }
         rows += 1;
         row_lines.push(range);
@@ -233,8 +300,36 @@ pub fn parse(
             rows,
             lines: row_lines,
             echoed,
+            verbatim,
         })
     } else {
         Err(diagnostics)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn commas_and_trimming_are_those_of_split_and_trim() {
+        let lines = [
+            "",
+            ",",
+            "1.5,2,,-3e-4",
+            " 0.25 ,\t7,\u{a0}8\u{a0},9 ",
+            "0.1234567890123456,1.0,2.0,3.0,4.0,5.0,6.0,7.0,8.0,9.0",
+            "a,b,c,d,e,f,g,h,i,j,k,l,m,n,o,p,q,r,s,t,u,v,w,x,y,z",
+            ",,,,,,,,,,,,,,,,,",
+            "é,ü,,,€,,ok",
+        ];
+        for line in lines {
+            let ours: Vec<&str> = split_commas(line).collect();
+            let std: Vec<&str> = line.split(',').collect();
+            assert_eq!(ours, std, "{line:?}");
+            for piece in ours {
+                assert_eq!(trim(piece), piece.trim(), "{piece:?}");
+            }
+        }
     }
 }

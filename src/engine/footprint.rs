@@ -2,22 +2,30 @@
 //! in 32 KiB): the bytes of every table `Engine::decide` reads when all
 //! outputs take the fast path, struct sizes plus the heap buffers they own.
 //!
-//! Left out, because a fast decision never reads them: the dense samples and
+//! Left out, because a fast decision never reads them: the rules of a
+//! behaviour whose conditions are rows of `flat_rules` (that table is counted
+//! instead), the dense samples and
 //! grids of the outputs (the dense pass, the trace and the linter use them),
 //! names and rule labels (the trace and error messages), and the engine's
 //! per-decision buffers (working memory, not tables).
 
+use super::flat_rules::FlatRules;
 use super::range_fusion::FastOutput;
 use crate::compile::{Condition, Node, Tables};
 use std::mem::size_of;
 
 /// `None` when some output takes the dense pass (or the fusion is a blend),
 /// whose tables are the dense samples.
-pub fn decision_table_bytes(tables: &Tables, fast: &[Option<FastOutput>]) -> Option<usize> {
+pub fn decision_table_bytes(
+    tables: &Tables,
+    fast: &[Option<FastOutput>],
+    flat: &FlatRules,
+) -> Option<usize> {
     if tables.blend.is_some() {
         return None; // a blend always takes the dense pass
     }
     let mut bytes = size_of::<Tables>() + size_of_val(fast);
+    bytes += size_of::<FlatRules>() + flat.heap_bytes();
     for output in fast {
         bytes += output.as_ref()?.heap_bytes();
     }
@@ -25,10 +33,17 @@ pub fn decision_table_bytes(tables: &Tables, fast: &[Option<FastOutput>]) -> Opt
     bytes += heap(&tables.input_terms);
     bytes += heap(&tables.outputs);
     bytes += heap(&tables.priority);
-    for behaviour in &tables.behaviours {
+    for (b, behaviour) in tables.behaviours.iter().enumerate() {
         bytes += size_of_val(behaviour);
-        bytes += heap(&behaviour.rules);
-        for rule in &behaviour.rules {
+        let rules = if flat.covers(b) {
+            &[][..]
+        } else {
+            &behaviour.rules[..]
+        };
+        if !flat.covers(b) {
+            bytes += heap(&behaviour.rules);
+        }
+        for rule in rules {
             bytes += match &rule.condition {
                 Condition::AllOf(terms) => heap(terms),
                 Condition::Expression(node) => node_heap_bytes(node),

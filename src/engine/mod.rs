@@ -16,8 +16,10 @@
 mod aggregate;
 pub mod batch;
 mod blend;
+mod flat_rules;
 mod footprint;
 mod fusion;
+mod min_max;
 mod range_fusion;
 mod ranges;
 mod trace;
@@ -31,6 +33,7 @@ pub use trace::{
 };
 
 use crate::compile::{Operators, Tables};
+use flat_rules::FlatRules;
 use range_fusion::{FastOutput, Objective, Scratch};
 use std::sync::Arc;
 
@@ -73,6 +76,8 @@ pub struct Engine {
     remaining: Vec<u32>,
     /// Per output, the fast path's tables, or `None` where it takes the dense pass.
     fast: Arc<Vec<Option<FastOutput>>>,
+    /// The conditions of the behaviours whose rules are all table rows.
+    flat: Arc<FlatRules>,
     scratch: Scratch,
     decision: Vec<f64>,
     /// Per output, bit k set when the k-th behaviour in priority order
@@ -112,12 +117,14 @@ impl Engine {
             .unwrap_or(0);
         let fast: Vec<Option<FastOutput>> =
             (0..outputs).map(|o| FastOutput::new(&tables, o)).collect();
+        let memberships = tables.input_terms.len() + tables.degree_slots;
         Engine {
+            flat: Arc::new(FlatRules::new(&tables, memberships)),
             scratch: Scratch::new(fast.iter().flatten()),
             fast: Arc::new(fast),
             used: vec![0.0; tables.inputs.len()],
             // An imported engine's output term degrees follow the input memberships.
-            memberships: vec![0.0; tables.input_terms.len() + tables.degree_slots],
+            memberships: vec![0.0; memberships],
             strengths: vec![0.0; rules],
             rule_offset,
             max_strength: vec![0.0; tables.behaviours.len()],
@@ -207,7 +214,7 @@ impl Engine {
     /// Bytes of what `decide` reads on the fast path for every output (see
     /// `footprint`), for the memory budget.
     pub fn decision_table_bytes(&self) -> Option<usize> {
-        footprint::decision_table_bytes(&self.tables, &self.fast)
+        footprint::decision_table_bytes(&self.tables, &self.fast, &self.flat)
     }
 
     /// For the last decision: whether the behaviour at `position` in the
@@ -286,18 +293,23 @@ impl Engine {
         }
         for (b, behaviour) in tables.behaviours.iter().enumerate() {
             let strengths = &mut self.strengths[self.rule_offset[b]..][..behaviour.rules.len()];
-            let mut strongest = 0.0f64;
-            let plain = behaviour.operators == Operators::default();
-            for (strength, rule) in strengths.iter_mut().zip(&behaviour.rules) {
-                let truth = if plain {
-                    rule.condition.truth(&self.memberships)
-                } else {
-                    rule.condition
-                        .truth_with(&self.memberships, &behaviour.operators)
-                };
-                *strength = rule.weight * truth;
-                strongest = strongest.max(*strength);
-            }
+            let strongest = if self.flat.covers(b) {
+                self.flat.fire(b, &self.memberships, strengths)
+            } else {
+                let mut strongest = 0.0f64;
+                let plain = behaviour.operators == Operators::default();
+                for (strength, rule) in strengths.iter_mut().zip(&behaviour.rules) {
+                    let truth = if plain {
+                        rule.condition.truth(&self.memberships)
+                    } else {
+                        rule.condition
+                            .truth_with(&self.memberships, &behaviour.operators)
+                    };
+                    *strength = rule.weight * truth;
+                    strongest = strongest.max(*strength);
+                }
+                strongest
+            };
             self.max_strength[b] = strongest;
             self.active[b] = strongest >= behaviour.threshold;
         }

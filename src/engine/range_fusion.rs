@@ -12,6 +12,7 @@
 //! These are the dense pass's comparisons on the same f64 values, so the set,
 //! the narrowed bits and the tie-break index are the dense pass's own.
 
+use super::min_max::higher;
 use super::ranges::IndexRanges;
 use super::unimodal::UnimodalTerm;
 use crate::compile::{Output, Tables, TermGroup};
@@ -153,8 +154,7 @@ pub fn select<'a>(
             let h = group
                 .rules
                 .iter()
-                .map(|&r| objective.strengths[r])
-                .fold(0.0, f64::max);
+                .fold(0.0, |h, &r| higher(h, objective.strengths[r]));
             heights.push(h);
             let term = fast.term(group.term);
             // A group below the best so far cannot raise it: skip its search.

@@ -19,6 +19,28 @@ pub struct UnimodalTerm {
     /// The first index of the largest sample.
     peak: usize,
     top: f64,
+    /// Where the searches of `at_least` start and end: for `k` in
+    /// `0..=BUCKETS` and `b = k / BUCKETS`, `rise_at[k]` is how many guides of
+    /// the rising side are below `b`, `fall_at[k]` how many of the falling
+    /// side (from the peak) are above it. A cutoff between two bounds is then
+    /// searched for among the few guides between their two answers.
+    rise_at: Vec<u32>,
+    fall_at: Vec<u32>,
+}
+
+/// Buckets of the cutoffs in [0, 1) for the searches of `at_least`.
+const BUCKETS: usize = 32;
+
+/// The bucket `k` with `k / BUCKETS <= c < (k + 1) / BUCKETS`, if `c` is in
+/// [0, 1) (the scaling by a power of two is exact).
+fn bucket(c: f32) -> Option<usize> {
+    let scaled = c * BUCKETS as f32;
+    (scaled >= 0.0 && scaled < BUCKETS as f32).then_some(scaled as usize)
+}
+
+/// The bucket bounds `k / BUCKETS`, exact in f32.
+fn bucket_bound(k: usize) -> f32 {
+    k as f32 / BUCKETS as f32
 }
 
 /// Where the exact f64 value of a sample comes from.
@@ -50,11 +72,21 @@ impl UnimodalTerm {
         } else {
             Exact::Shape { shape, min, step }
         };
+        let guide: Vec<f32> = samples.iter().map(|&s| s as f32).collect();
+        let (rise, fall) = (&guide[..=peak], &guide[peak..]);
+        let rise_at = (0..=BUCKETS)
+            .map(|k| rise.partition_point(|&g| g < bucket_bound(k)) as u32)
+            .collect();
+        let fall_at = (0..=BUCKETS)
+            .map(|k| fall.partition_point(|&g| g > bucket_bound(k)) as u32)
+            .collect();
         let term = UnimodalTerm {
-            guide: samples.iter().map(|&s| s as f32).collect(),
+            guide,
             exact,
             peak,
             top,
+            rise_at,
+            fall_at,
         };
         let recomputed = samples.iter().enumerate().all(|(j, &s)| term.value(j) == s);
         recomputed.then_some(term)
@@ -102,12 +134,24 @@ impl UnimodalTerm {
         let guide_c = c as f32;
         // Rising side: non-decreasing, so the samples below c come first.
         let rise = &self.guide[..=self.peak];
-        let sure_below = rise.partition_point(|&g| g < guide_c);
+        let sure_below = match bucket(guide_c) {
+            Some(k) => {
+                let (lo, hi) = (self.rise_at[k] as usize, self.rise_at[k + 1] as usize);
+                lo + rise[lo..hi].partition_point(|&g| g < guide_c)
+            }
+            None => rise.partition_point(|&g| g < guide_c),
+        };
         let unsure_end = sure_below + prefix(&rise[sure_below..], |&g| g <= guide_c);
         let first = sure_below + partition(sure_below..unsure_end, |j| self.value(j) < c);
         // Falling side: non-increasing, so the samples at least c come first.
         let fall = &self.guide[self.peak..];
-        let sure_above = fall.partition_point(|&g| g > guide_c);
+        let sure_above = match bucket(guide_c) {
+            Some(k) => {
+                let (lo, hi) = (self.fall_at[k + 1] as usize, self.fall_at[k] as usize);
+                lo + fall[lo..hi].partition_point(|&g| g > guide_c)
+            }
+            None => fall.partition_point(|&g| g > guide_c),
+        };
         let unsure_end = sure_above + prefix(&fall[sure_above..], |&g| g >= guide_c);
         let kept = sure_above
             + partition(self.peak + sure_above..self.peak + unsure_end, |j| {
@@ -120,6 +164,7 @@ impl UnimodalTerm {
     /// Heap bytes of the table, for the memory budget.
     pub fn heap_bytes(&self) -> usize {
         self.guide.capacity() * std::mem::size_of::<f32>()
+            + (self.rise_at.capacity() + self.fall_at.capacity()) * std::mem::size_of::<u32>()
     }
 }
 
@@ -203,6 +248,12 @@ mod tests {
     /// same f32 as a sample: the cutoffs where the f32 guide is unsure.
     fn cutoffs(samples: &[f64]) -> Vec<f64> {
         let mut cutoffs = vec![1e-300, 0.5, 1.0, 1.5];
+        // The bounds of the search buckets and their neighbours.
+        for k in 1..=BUCKETS {
+            let bound = bucket_bound(k) as f64;
+            let bits = bound.to_bits();
+            cutoffs.extend([bound, f64::from_bits(bits - 1), f64::from_bits(bits + 1)]);
+        }
         for &s in samples.iter().filter(|&&s| s > 0.0) {
             let bits = s.to_bits();
             let near_f32 = s as f32 as f64;

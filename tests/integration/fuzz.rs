@@ -5,8 +5,10 @@ use super::common::root;
 use std::process::Command;
 
 /// Debug builds run cases several times slower than the release build the
-/// 1 s limit is meant for; the limit here still catches a stall.
-const DEBUG_CASE_SECONDS: &str = "20";
+/// 1 s limit is meant for, and a shared 2-core machine under a load of 12
+/// slows the largest fixtures (3,000 identical rules linted) past 20 s; the
+/// limit here only catches a stall.
+const DEBUG_CASE_SECONDS: &str = "60";
 
 fn fuzz(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_bbfm-fuzz"))
