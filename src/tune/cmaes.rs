@@ -100,6 +100,14 @@ impl Cmaes {
             .collect()
     }
 
+    /// Draws sample `k` of the last `ask` afresh (resampling: a sample that
+    /// breaks a constraint is replaced before it is scored), returning it.
+    pub fn redraw(&mut self, k: usize) -> Vec<f64> {
+        self.last_z[k] = DVector::from_fn(self.dimension, |_, _| self.rng.normal());
+        let y = &self.b * self.d.component_mul(&self.last_z[k]);
+        (&self.mean + self.sigma * y).iter().copied().collect()
+    }
+
     /// Updates the distribution from the scores of the last `ask`'s samples,
     /// in the same order (lower is better; ties keep the sample order).
     pub fn tell(&mut self, scores: &[f64]) {
@@ -192,6 +200,33 @@ mod tests {
             search.tell(&scores);
         }
         best
+    }
+
+    /// Resampling into a constraint (here x0 >= 0.5) keeps the search
+    /// working: every told sample is feasible and the constrained minimum
+    /// (x0 = 0.5, x1 = 0.4) is found.
+    #[test]
+    fn redrawn_samples_satisfy_a_constraint_and_the_search_still_converges() {
+        let mut search = Cmaes::new(&[0.9, 0.9], 0.5, 10, 3);
+        let mut best = (f64::INFINITY, vec![]);
+        for _ in 0..80 {
+            let mut samples = search.ask();
+            for (k, x) in samples.iter_mut().enumerate() {
+                while x[0] < 0.5 {
+                    *x = search.redraw(k);
+                }
+            }
+            let scores: Vec<f64> = samples.iter().map(|x| shifted_sphere(x)).collect();
+            for (x, &s) in samples.iter().zip(&scores) {
+                assert!(x[0] >= 0.5);
+                if s < best.0 {
+                    best = (s, x.clone());
+                }
+            }
+            search.tell(&scores);
+        }
+        assert!((best.1[0] - 0.5).abs() < 0.02, "{:?}", best.1);
+        assert!((best.1[1] - 0.4).abs() < 0.02, "{:?}", best.1);
     }
 
     #[test]

@@ -10,7 +10,11 @@
 //! front end: what is scored is exactly the file that would be written. A
 //! candidate that the front end rejects, or that breaks a constraint
 //! (`constraints`), is infeasible: it is not simulated and scores
-//! `INFEASIBLE` plus how far it is from feasible. A feasible one is simulated
+//! `INFEASIBLE` plus how far it is from feasible. Such a sample is first
+//! drawn again, up to `REDRAWS` times (resampling, the simplest of CMA-ES's
+//! constraint treatments): building a candidate takes milliseconds, a
+//! simulation of it seconds, and with ordered terms most samples of a wide
+//! distribution break an order. A feasible one is simulated
 //! in every world, each with its runs and noise seeds, and scores its mean
 //! run cost (`score`).
 //!
@@ -42,6 +46,9 @@ pub const INITIAL_SIGMA: f64 = 0.3;
 /// The score of an infeasible candidate, above any feasible one (a run
 /// costs at most 102).
 pub const INFEASIBLE: f64 = 1000.0;
+/// How many times an infeasible sample is drawn again before it is scored
+/// as infeasible.
+pub const REDRAWS: usize = 50;
 /// Per squared normalised unit outside the box.
 pub const BOX_PENALTY: f64 = 100.0;
 
@@ -87,6 +94,8 @@ pub struct Generation {
     /// The best score so far, the original's included.
     pub best_so_far: f64,
     pub feasible: usize,
+    /// How many samples were drawn again because they were infeasible.
+    pub redrawn: usize,
     pub candidates: usize,
     /// Why the first infeasible candidate is, if one is.
     pub infeasible_because: Option<String>,
@@ -172,21 +181,19 @@ impl<'a> Tuner<'a> {
 
     /// Samples, evaluates and learns from one generation.
     pub fn generation(&mut self, on_pair: &(dyn Fn() + Sync)) -> Generation {
-        let samples = self.search.ask();
-        let projected: Vec<Vec<f64>> = samples
-            .iter()
-            .map(|x| x.iter().map(|v| v.clamp(0.0, 1.0)).collect())
-            .collect();
-        let candidates: Vec<Vec<f64>> = projected
-            .iter()
-            .map(|x| {
-                self.parameters
-                    .iter()
-                    .zip(x)
-                    .map(|(p, &u)| p.min + u * (p.max - p.min))
-                    .collect()
-            })
-            .collect();
+        let mut samples = self.search.ask();
+        let mut redrawn = 0;
+        for (k, sample) in samples.iter_mut().enumerate() {
+            for _ in 0..REDRAWS {
+                if self.build(&self.values_of(&project(sample))).is_ok() {
+                    break;
+                }
+                *sample = self.search.redraw(k);
+                redrawn += 1;
+            }
+        }
+        let projected: Vec<Vec<f64>> = samples.iter().map(|x| project(x)).collect();
+        let candidates: Vec<Vec<f64>> = projected.iter().map(|x| self.values_of(x)).collect();
         let evaluated = self.evaluate_all(&candidates, on_pair);
         let penalised: Vec<f64> = samples
             .iter()
@@ -213,11 +220,21 @@ impl<'a> Tuner<'a> {
             median: scores[scores.len() / 2],
             best_so_far: self.best.score,
             feasible,
+            redrawn,
             candidates: scores.len(),
             infeasible_because,
         };
         self.history.push(generation.clone());
         generation
+    }
+
+    /// A normalised sample's parameter values.
+    fn values_of(&self, normalised: &[f64]) -> Vec<f64> {
+        self.parameters
+            .iter()
+            .zip(normalised)
+            .map(|(p, &u)| p.min + u * (p.max - p.min))
+            .collect()
     }
 
     /// Every candidate, in parallel over (candidate, world) pairs.
@@ -325,6 +342,11 @@ fn simulate(world: &Scenario, controller: &FuzzyController, runs: usize) -> Tall
         tally.add(world, &run);
     }
     tally
+}
+
+/// A sample projected onto the unit box.
+fn project(sample: &[f64]) -> Vec<f64> {
+    sample.iter().map(|v| v.clamp(0.0, 1.0)).collect()
 }
 
 fn normalise(p: &Parameter, value: f64) -> f64 {

@@ -108,11 +108,20 @@ fn the_simulated_robot_driven_over_udp_does_what_bbfm_sim_does_and_replays_exact
 
     let edited = std::env::temp_dir().join(format!("bbfm-edited-{}.bbfm", std::process::id()));
     let rules = std::fs::read_to_string(root().join("rules/bbfm-plus.bbfm")).expect("rules");
-    std::fs::write(
-        &edited,
-        rules.replace("param slow_u = 0.8 ", "param slow_u = 0.6 "),
-    )
-    .expect("write");
+    // The medium-clearance cap lowered to 0.6 m/s, whatever the file's value.
+    let slower: String = rules
+        .lines()
+        .map(|line| match line.strip_prefix("param slow_u = ") {
+            Some(rest) => format!(
+                "param slow_u = 0.6 {}",
+                rest.split_once(' ').map_or("", |(_, range)| range)
+            ),
+            None => line.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_ne!(slower, rules.trim_end(), "the edit changed nothing");
+    std::fs::write(&edited, slower).expect("write");
     let changed = bbfm(&[
         "replay",
         &log_arg,

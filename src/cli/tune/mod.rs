@@ -107,13 +107,14 @@ pub fn run(args: &TuneArgs) -> u8 {
         progress.set_message(format!("generation {}/{generations}", g + 1));
         let generation = tuner.generation(&tick);
         say(format!(
-            "generation {}/{generations}: best {:.4}, median {:.4}, best so far {:.4} ({}/{} feasible{})",
+            "generation {}/{generations}: best {:.4}, median {:.4}, best so far {:.4} ({}/{} feasible, {} redrawn{})",
             generation.index,
             generation.best,
             generation.median,
             generation.best_so_far,
             generation.feasible,
             generation.candidates,
+            generation.redrawn,
             generation
                 .infeasible_because
                 .map(|why| format!("; infeasible, e.g.: {why}"))

@@ -102,14 +102,14 @@ pub fn write(
     let _ = writeln!(md, "![score per generation](scores.svg)\n");
     let _ = writeln!(
         md,
-        "| generation | best | median | best so far | feasible |"
+        "| generation | best | median | best so far | feasible | redrawn |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|");
     for g in &tuner.history {
         let _ = writeln!(
             md,
-            "| {} | {:.4} | {:.4} | {:.4} | {}/{} |",
-            g.index, g.best, g.median, g.best_so_far, g.feasible, g.candidates
+            "| {} | {:.4} | {:.4} | {:.4} | {}/{} | {} |",
+            g.index, g.best, g.median, g.best_so_far, g.feasible, g.candidates, g.redrawn
         );
     }
     std::fs::write(dir.join("report.md"), md).map_err(|e| e.to_string())
