@@ -11,6 +11,7 @@ mod conformance;
 mod defuzzifiers;
 mod diff;
 mod drive;
+mod drive_ros;
 mod editor;
 mod error_codes;
 mod export_c;

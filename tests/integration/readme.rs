@@ -17,11 +17,16 @@ fn readme_opens_with_the_two_commands() {
         .take(2)
         .map(str::trim)
         .collect();
-    assert_eq!(blocks, ["cargo run --release", "cargo test"]);
+    assert_eq!(blocks, ["cargo run --release", "tests/run-all.sh"]);
     let ci = std::fs::read_to_string(root().join(".ci/run")).expect(".ci/run");
     assert!(
-        ci.lines().any(|l| l.trim() == "cargo test"),
+        ci.lines().any(|l| l.trim() == "bash tests/run-all.sh"),
         ".ci/run must run README's test command"
+    );
+    let all = std::fs::read_to_string(root().join("tests/run-all.sh")).expect("run-all.sh");
+    assert!(
+        all.lines().any(|l| l.trim() == "cargo test"),
+        "tests/run-all.sh runs cargo test first"
     );
 }
 

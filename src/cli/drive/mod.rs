@@ -1,5 +1,7 @@
-//! `bbfm drive RULES --udp ADDR`: runs a rule file as a robot's controller
-//! over the plain UDP protocol (`protocol`), with its safety rules: a report
+//! `bbfm drive RULES --udp ADDR | --ros`: runs a rule file as a robot's
+//! controller over the plain UDP protocol (`protocol`), or over ROS through
+//! the bridge (`bridge`, which speaks that protocol to us; the robot and its
+//! topics from a robot file, `robot_file`), with its safety rules: a report
 //! that is malformed, has a NaN or out-of-range reading, or arrives after
 //! `--timeout-periods` periods of silence gets a stop command and a message;
 //! a rule file saved with errors under `--watch` stops the robot for that
@@ -8,10 +10,13 @@
 //! `bbfm replay` re-evaluates with another rule file (`replay`). The
 //! simulator as a robot is `robot` (`bbfm sim --serve --udp ADDR`).
 
+pub mod bridge;
+mod plot;
 mod protocol;
 mod record;
 pub mod replay;
 pub mod robot;
+pub mod robot_file;
 
 use super::files::load;
 use super::{INPUT_ERRORS, OK, USAGE};
@@ -22,6 +27,8 @@ use crate::sim::robot::RobotParams;
 use crate::sim::sonar::SonarParams;
 use clap::Args;
 use protocol::{Command, Report};
+use robot_file::RobotFile;
+use serde_json::{Value, json};
 use std::net::{SocketAddr, UdpSocket};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -33,11 +40,23 @@ pub struct DriveArgs {
     /// The rule file that drives the robot
     rules: PathBuf,
     /// The address to listen on for the robot's reports, e.g. 0.0.0.0:9870
-    #[arg(long, value_name = "ADDR")]
-    udp: String,
-    /// The control period, s, for reports without `period_s`
-    #[arg(long, default_value_t = 0.1)]
-    period: f64,
+    #[arg(
+        long,
+        value_name = "ADDR",
+        required_unless_present = "ros",
+        conflicts_with = "ros"
+    )]
+    udp: Option<String>,
+    /// Drive a ROS 1 robot through the ROS bridge (topics from --robot)
+    #[arg(long)]
+    ros: bool,
+    /// The robot: control_period_s, [robot] and [sonar] as in a scenario, [ros] topics
+    #[arg(long, value_name = "ROBOT.toml")]
+    robot: Option<PathBuf>,
+    /// The control period, s, for reports without `period_s` (default: the
+    /// robot file's control_period_s, else 0.1)
+    #[arg(long)]
+    period: Option<f64>,
     /// Stop the robot after this many periods without a report
     #[arg(long, default_value_t = 5)]
     timeout_periods: u32,
@@ -65,7 +84,7 @@ struct Driver {
     robot: RobotParams,
 }
 
-fn build(path: &Path) -> Result<Driver, u8> {
+fn build(path: &Path, robot: &RobotFile) -> Result<Driver, u8> {
     let (_, _, tables) = load(path)?;
     let controller = FuzzyController::new(Engine::new(tables)).map_err(|error| {
         fail!("{}: {error}", path.display());
@@ -75,8 +94,8 @@ fn build(path: &Path) -> Result<Driver, u8> {
         behaviours: controller.behaviours(),
         controller,
         progress: Progress::default(),
-        sonar: SonarParams::default(),
-        robot: RobotParams::default(),
+        sonar: robot.sonar.clone(),
+        robot: robot.robot,
     })
 }
 
@@ -130,29 +149,97 @@ fn modified(path: &Path) -> Option<SystemTime> {
     std::fs::metadata(path).and_then(|m| m.modified()).ok()
 }
 
-fn send(socket: &UdpSocket, to: SocketAddr, command: &Command) {
-    let _ = socket.send_to(command.to_json().to_string().as_bytes(), to);
+fn send(socket: &UdpSocket, to: SocketAddr, command: &Command, log: Option<&Value>) {
+    let mut json = command.to_json();
+    if let Some(log) = log {
+        // For the ROS bridge's bag (`bbfm replay` reads it back).
+        json["log"] = log.clone();
+    }
+    let _ = socket.send_to(json.to_string().as_bytes(), to);
+}
+
+/// Where the robot's reports come from: a UDP address, or the ROS bridge.
+struct Link {
+    socket: UdpSocket,
+    bridge: Option<bridge::Bridge>,
+    banner: String,
+}
+
+fn open_link(args: &DriveArgs, robot: &RobotFile, period: f64) -> Result<Link, u8> {
+    let address = args.udp.as_deref().unwrap_or("127.0.0.1:0");
+    let socket = UdpSocket::bind(address).map_err(|error| {
+        fail!("cannot listen on {address}: {error}");
+        USAGE
+    })?;
+    let local = socket
+        .local_addr()
+        .map_or(address.to_string(), |a| a.to_string());
+    if !args.ros {
+        return Ok(Link {
+            socket,
+            bridge: None,
+            banner: format!("udp {local}"),
+        });
+    }
+    let mut config = bridge::config(robot, period, args.timeout_periods, &local);
+    if let Some(path) = &args.record {
+        config["bag"] = json!(bag_path(path).display().to_string());
+        config["log_header"] = record::header(&args.rules, period);
+    }
+    let (bridge, stdout) = bridge::Bridge::start("driver", &config).map_err(|why| {
+        fail!("{why}");
+        USAGE
+    })?;
+    bridge::drain(stdout);
+    let topics = &robot.ros;
+    let sensors = match &topics.scan {
+        Some(scan) => scan.clone(),
+        None => format!(
+            "{} ... {}",
+            topics.ranges.first().map_or("", String::as_str),
+            topics.ranges.last().map_or("", String::as_str)
+        ),
+    };
+    Ok(Link {
+        socket,
+        bridge: Some(bridge),
+        banner: format!(
+            "ros ({sensors}, {}, {} -> {}; sync {}; bridge at udp {local})",
+            topics.odom,
+            topics.goal,
+            topics.cmd_vel,
+            match topics.sync {
+                robot_file::Sync::Period => "period",
+                robot_file::Sync::Stamps => "stamps",
+            }
+        ),
+    })
+}
+
+/// The bag `--record LOG` writes beside the log with `--ros`.
+pub fn bag_path(log: &Path) -> PathBuf {
+    log.with_extension("bag")
 }
 
 pub fn run(args: &DriveArgs) -> u8 {
-    if !(args.period.is_finite() && args.period > 0.0) {
+    let robot = match &args.robot {
+        Some(path) => match RobotFile::load(path) {
+            Ok(robot) => robot,
+            Err(code) => return code,
+        },
+        None => RobotFile::default(),
+    };
+    let period = args.period.or(robot.control_period_s).unwrap_or(0.1);
+    if !(period.is_finite() && period > 0.0) {
         fail!("--period must be a positive number of seconds");
         return USAGE;
     }
-    let mut driver = match build(&args.rules) {
+    let mut driver = match build(&args.rules, &robot) {
         Ok(driver) => driver,
         Err(code) => return code,
     };
-    let socket = match UdpSocket::bind(&args.udp) {
-        Ok(socket) => socket,
-        Err(error) => {
-            fail!("cannot listen on {}: {error}", args.udp);
-            return USAGE;
-        }
-    };
-    let _ = socket.set_read_timeout(Some(Duration::from_secs_f64(args.period)));
     let mut recorder = match &args.record {
-        Some(path) => match record::Recorder::create(path, &args.rules, args.period) {
+        Some(path) => match record::Recorder::create(path, &args.rules, period) {
             Ok(r) => Some(r),
             Err(error) => {
                 fail!("cannot write {}: {error}", path.display());
@@ -161,16 +248,21 @@ pub fn run(args: &DriveArgs) -> u8 {
         },
         None => None,
     };
+    let Link {
+        socket,
+        mut bridge,
+        banner,
+    } = match open_link(args, &robot, period) {
+        Ok(link) => link,
+        Err(code) => return code,
+    };
+    let _ = socket.set_read_timeout(Some(Duration::from_secs_f64(period)));
     let interrupted = Arc::new(AtomicBool::new(false));
     let flag = interrupted.clone();
     let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
     errln!(
-        "bbfm drive: {} on udp {} (period {} s; stop after {} silent periods)",
+        "bbfm drive: {} on {banner} (period {period} s; stop after {} silent periods)",
         args.rules.display(),
-        socket
-            .local_addr()
-            .map_or(args.udp.clone(), |a| a.to_string()),
-        args.period,
         args.timeout_periods
     );
     let mut peer: Option<SocketAddr> = None;
@@ -181,14 +273,17 @@ pub fn run(args: &DriveArgs) -> u8 {
     loop {
         if interrupted.load(Ordering::SeqCst) {
             if let Some(to) = peer {
-                send(
-                    &socket,
-                    to,
-                    &Command::stop(last_seq, "the driver was interrupted"),
-                );
+                let stop = Command::stop(last_seq, "the driver was interrupted");
+                send(&socket, to, &stop, None);
             }
             errln!("bbfm drive: interrupted; the robot was sent a stop");
+            // Dropping the bridge lets it publish the stop and close its bag.
+            drop(bridge);
             return OK;
+        }
+        if let Some(why) = bridge.as_mut().and_then(bridge::Bridge::ended) {
+            fail!("{why}; bbfm drive cannot reach the robot");
+            return USAGE;
         }
         let (n, from) = match socket.recv_from(&mut buffer) {
             Ok(got) => got,
@@ -200,10 +295,10 @@ pub fn run(args: &DriveArgs) -> u8 {
                     let why = format!(
                         "no sensor report for {} periods ({:.1} s)",
                         silent,
-                        f64::from(silent) * args.period
+                        f64::from(silent) * period
                     );
                     errln!("bbfm drive: {why}: the robot was sent a stop");
-                    send(&socket, to, &Command::stop(last_seq, why));
+                    send(&socket, to, &Command::stop(last_seq, why), None);
                 }
                 continue;
             }
@@ -218,14 +313,14 @@ pub fn run(args: &DriveArgs) -> u8 {
             Ok(report) => report,
             Err(why) => {
                 errln!("bbfm drive: a report from {from}: {why}: the robot was sent a stop");
-                send(&socket, from, &Command::stop(last_seq, why));
+                send(&socket, from, &Command::stop(last_seq, why), None);
                 continue;
             }
         };
         last_seq = report.seq;
         if args.watch && modified(&args.rules) != stamp {
             stamp = modified(&args.rules);
-            match build(&args.rules) {
+            match build(&args.rules, &robot) {
                 Ok(new) => {
                     driver = new;
                     errln!("bbfm drive: reloaded {}", args.rules.display());
@@ -236,31 +331,42 @@ pub fn run(args: &DriveArgs) -> u8 {
                         args.rules.display()
                     );
                     errln!("bbfm drive: {why}: the robot was sent a stop for this period");
-                    send(&socket, from, &Command::stop(report.seq, why));
+                    send(&socket, from, &Command::stop(report.seq, why), None);
                     continue;
                 }
             }
         }
-        let period = report.period_s.unwrap_or(args.period);
+        let period = report.period_s.unwrap_or(period);
         let command = driver.decide(&report, period);
-        send(&socket, from, &command);
-        if let Some(recorder) = &mut recorder {
-            let inputs: serde_json::Map<String, serde_json::Value> = driver
-                .controller
-                .last_inputs()
-                .map(|(name, value)| (name.to_string(), serde_json::json!(value)))
-                .collect();
-            let narrowed: Vec<&str> = driver
-                .behaviours
-                .iter()
-                .enumerate()
-                .filter(|(k, _)| command.narrowed & (1 << k) != 0)
-                .map(|(_, b)| b.as_str())
-                .collect();
-            recorder.step(&serde_json::json!({
-                "seq": report.seq, "t": report.t, "inputs": inputs,
-                "u": command.u, "omega": command.omega, "stop": command.stop, "narrowed": narrowed,
-            }));
+        let line = recorder
+            .as_ref()
+            .map(|_| driver.log_line(&report, &command));
+        let for_bag = line.as_ref().filter(|_| bridge.is_some());
+        send(&socket, from, &command, for_bag);
+        if let (Some(recorder), Some(line)) = (&mut recorder, &line) {
+            recorder.step(line);
         }
+    }
+}
+
+impl Driver {
+    /// One step of the drive log: the inputs, the command, the behaviours that shaped it.
+    fn log_line(&self, report: &Report, command: &Command) -> Value {
+        let inputs: serde_json::Map<String, Value> = self
+            .controller
+            .last_inputs()
+            .map(|(name, value)| (name.to_string(), json!(value)))
+            .collect();
+        let narrowed: Vec<&str> = self
+            .behaviours
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| command.narrowed & (1 << k) != 0)
+            .map(|(_, b)| b.as_str())
+            .collect();
+        json!({
+            "seq": report.seq, "t": report.t, "inputs": inputs,
+            "u": command.u, "omega": command.omega, "stop": command.stop, "narrowed": narrowed,
+        })
     }
 }

@@ -5,7 +5,9 @@
 //! "pose": {"x": 1.0, "y": 2.0, "theta": 0.5}, "goal": {"x": 4.0, "y": 0.0},
 //! "period_s": 0.1}` (`period_s` optional: the driver's `--period` then).
 //! Driver -> robot: `{"seq": 12, "u": 0.4, "omega": -0.2, "stop": null}`, or
-//! `"stop": "why"` with u = omega = 0.
+//! `"stop": "why"` with u = omega = 0. A robot that knows it cannot be
+//! driven (a sensor gone quiet: the ROS bridge) reports `{"seq": 12,
+//! "fault": "why"}` and is stopped with that reason.
 
 use crate::sim::geometry::Point;
 use crate::sim::robot::Pose;
@@ -44,6 +46,10 @@ fn point(value: &Value, what: &str) -> Result<Point, String> {
 pub fn parse_report(bytes: &[u8], sensors: usize, range_m: f64) -> Result<Report, String> {
     let value: Value =
         serde_json::from_slice(bytes).map_err(|e| format!("not a JSON report: {e}"))?;
+    if let Some(fault) = value.get("fault").filter(|f| !f.is_null()) {
+        let why = fault.as_str().map_or(fault.to_string(), str::to_string);
+        return Err(format!("the robot reports a fault: {why}"));
+    }
     let seq = value["seq"]
         .as_u64()
         .ok_or("`seq` is missing or not a whole number")?;
@@ -165,6 +171,11 @@ mod tests {
             parse_report(short, 8, 4.0)
                 .unwrap_err()
                 .contains("1 readings")
+        );
+        let fault = br#"{"seq": 3, "fault": "/bbfm/sonar_3: no message for over 0.30 s"}"#;
+        assert_eq!(
+            parse_report(fault, 8, 4.0).unwrap_err(),
+            "the robot reports a fault: /bbfm/sonar_3: no message for over 0.30 s"
         );
         let command = Command::stop(4, "why");
         assert_eq!(

@@ -9,11 +9,15 @@ pub struct Recorder {
     file: std::fs::File,
 }
 
+/// A log's first line.
+pub fn header(rules: &Path, period_s: f64) -> Value {
+    json!({"bbfm_drive_log": 1, "rules": rules.display().to_string(), "period_s": period_s})
+}
+
 impl Recorder {
     pub fn create(path: &Path, rules: &Path, period_s: f64) -> std::io::Result<Recorder> {
         let mut file = std::fs::File::create(path)?;
-        let header = json!({"bbfm_drive_log": 1, "rules": rules.display().to_string(), "period_s": period_s});
-        writeln!(file, "{header}")?;
+        writeln!(file, "{}", header(rules, period_s))?;
         Ok(Recorder { file })
     }
 

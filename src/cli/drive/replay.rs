@@ -3,10 +3,13 @@
 //! differ: counts, the largest differences with their step and the rules
 //! that fired in each controller. Open loop: each step gets the inputs the
 //! robot saw then (memory signals and `X_prev` included), not what the new
-//! controller would have made of the run.
+//! controller would have made of the run. A `.bag` written by `bbfm drive
+//! --ros --record` is read through the ROS bridge (its /bbfm/log topic);
+//! `--plot` draws both command streams (`plot`).
 
 use super::super::files::load;
 use super::super::{INPUT_ERRORS, OK, USAGE};
+use super::plot::{Sample, Streams};
 use super::record;
 use crate::engine::{Engine, Trace};
 use clap::Args;
@@ -14,7 +17,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct ReplayArgs {
-    /// A log written by `bbfm drive --record`
+    /// A log written by `bbfm drive --record` (JSON lines, or the `.bag` of `--ros`)
     log: PathBuf,
     /// The rule file to re-evaluate every step with
     #[arg(long)]
@@ -25,6 +28,9 @@ pub struct ReplayArgs {
     /// How many of the largest differences to show
     #[arg(long, default_value_t = 5)]
     show: usize,
+    /// Draw u and omega over time, recorded and re-evaluated (.svg or .png)
+    #[arg(long, value_name = "OUT.svg|png")]
+    plot: Option<PathBuf>,
 }
 
 fn engine(path: &Path) -> Result<Engine, u8> {
@@ -67,12 +73,32 @@ fn fired(trace: &Trace) -> String {
         .join(", ")
 }
 
+fn is_bag(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("bag"))
+}
+
 pub fn run(args: &ReplayArgs) -> u8 {
-    let text = match std::fs::read_to_string(&args.log) {
-        Ok(text) => text,
-        Err(error) => {
-            fail!("cannot read {}: {error}", args.log.display());
-            return USAGE;
+    let format = match args.plot.as_deref().map(super::super::plot::format_of) {
+        Some(Err(code)) => return code,
+        Some(Ok(format)) => Some(format),
+        None => None,
+    };
+    let text = if is_bag(&args.log) {
+        match super::bridge::bag_log(&args.log) {
+            Ok(text) => text,
+            Err(why) => {
+                fail!("{}: {why}", args.log.display());
+                return INPUT_ERRORS;
+            }
+        }
+    } else {
+        match std::fs::read_to_string(&args.log) {
+            Ok(text) => text,
+            Err(error) => {
+                fail!("cannot read {}: {error}", args.log.display());
+                return USAGE;
+            }
         }
     };
     let (header, steps) = match record::read(&text) {
@@ -92,7 +118,19 @@ pub fn run(args: &ReplayArgs) -> u8 {
         .and_then(|p| engine(Path::new(p)).ok());
     let mut differences = Vec::new();
     let (mut u_differ, mut omega_differ, mut compared) = (0, 0, 0);
-    for step in steps.iter().filter(|s| s.stop.is_none()) {
+    // The plot's clock: the log's steps end to end, one period apart.
+    let period = header["period_s"].as_f64().unwrap_or(0.1);
+    let clock = |k: usize| k as f64 * period;
+    let recorded: Vec<Sample> = steps
+        .iter()
+        .enumerate()
+        .map(|(k, s)| (clock(k), s.u, s.omega))
+        .collect();
+    let mut decided: Vec<Sample> = Vec::new();
+    for (k, step) in steps.iter().enumerate() {
+        if step.stop.is_some() {
+            continue;
+        }
         let inputs = match values(&new, step) {
             Ok(v) => v,
             Err(why) => {
@@ -120,6 +158,7 @@ pub fn run(args: &ReplayArgs) -> u8 {
             (decision[wi] - step.omega).abs(),
         );
         let (nu, nw) = (decision[ui], decision[wi]);
+        decided.push((clock(k), nu, nw));
         compared += 1;
         u_differ += usize::from(du > args.tolerance);
         omega_differ += usize::from(dw > args.tolerance);
@@ -153,6 +192,22 @@ pub fn run(args: &ReplayArgs) -> u8 {
             && let Ok(trace) = old.decide_traced(inputs)
         {
             outln!("  fired in the recorded controller: {}", fired(&trace));
+        }
+    }
+    if let (Some(path), Some(format)) = (&args.plot, format) {
+        let streams = Streams {
+            title: format!(
+                "{}: recorded (blue) and {} (red)",
+                args.log.display(),
+                args.controller.display()
+            ),
+            recorded,
+            new: decided,
+            new_name: args.controller.display().to_string(),
+        };
+        let code = super::super::plot::write_picture(&streams, path, format);
+        if code != OK {
+            return code;
         }
     }
     if differences.is_empty() {

@@ -10,6 +10,9 @@ use std::time::Duration;
 
 /// How long the robot waits for a command before it stops for the period.
 pub const REPLY_TIMEOUT: Duration = Duration::from_secs(2);
+/// The same through the ROS bridge, which waits a little less for its Twist:
+/// two Python hops on a loaded machine must not cost a period.
+pub const ROS_REPLY_TIMEOUT: Duration = Duration::from_secs(10);
 
 pub struct RemoteDriver {
     socket: UdpSocket,
@@ -19,10 +22,10 @@ pub struct RemoteDriver {
 }
 
 impl RemoteDriver {
-    pub fn connect(driver: &str) -> std::io::Result<RemoteDriver> {
+    pub fn connect(driver: &str, reply_timeout: Duration) -> std::io::Result<RemoteDriver> {
         let socket = UdpSocket::bind("127.0.0.1:0").or_else(|_| UdpSocket::bind("0.0.0.0:0"))?;
         socket.connect(driver)?;
-        socket.set_read_timeout(Some(REPLY_TIMEOUT))?;
+        socket.set_read_timeout(Some(reply_timeout))?;
         Ok(RemoteDriver {
             socket,
             seq: 0,

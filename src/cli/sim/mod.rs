@@ -7,6 +7,9 @@ mod watch;
 pub use report::{json, side_by_side, summaries, table, write_out};
 
 use super::controllers::{SimController, resolve};
+use super::drive::bridge::{self, Bridge};
+use super::drive::robot::{REPLY_TIMEOUT, ROS_REPLY_TIMEOUT, RemoteDriver};
+use super::drive::robot_file::RobotFile;
 use super::files::{read_source, report as report_diagnostics};
 use super::{INPUT_ERRORS, OK, USAGE};
 use crate::sim::controller::Controller;
@@ -46,12 +49,18 @@ pub struct SimArgs {
     /// Re-read the rule file and the scenarios whenever they change and run again (Ctrl-C stops).
     #[arg(long)]
     pub watch: bool,
-    /// Be the robot instead: report to a `bbfm drive` at --udp each period and carry out its commands
-    #[arg(long, requires = "udp")]
+    /// Be the robot instead: report to a `bbfm drive` at --udp (or over --ros) each period and carry out its commands
+    #[arg(long)]
     pub serve: bool,
     /// The driver's address for --serve, e.g. 127.0.0.1:9870
-    #[arg(long, value_name = "ADDR")]
+    #[arg(long, value_name = "ADDR", requires = "serve", conflicts_with = "ros")]
     pub udp: Option<String>,
+    /// With --serve: be a ROS 1 robot (sonar, odometry and goal topics; commands on cmd_vel)
+    #[arg(long, requires = "serve")]
+    pub ros: bool,
+    /// With --serve --ros: the [ros] topics of this robot file (the scenario gives the robot)
+    #[arg(long, value_name = "ROBOT.toml", requires = "ros")]
+    pub robot: Option<PathBuf>,
 }
 
 /// Reads a scenario file and the maps it names; reports errors and returns the exit code.
@@ -138,8 +147,8 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     if args.watch {
         return watch::run(args);
     }
-    if let (true, Some(driver)) = (args.serve, &args.udp) {
-        return serve(args, driver);
+    if args.serve {
+        return serve(args);
     }
     let controller = match load_controller(&args.controller) {
         Ok(loaded) => loaded,
@@ -152,13 +161,60 @@ pub fn run_cli(args: &SimArgs) -> u8 {
     simulate_and_print(args, &scenarios, &controller)
 }
 
-/// `--serve`: every run in turn, driven by the `bbfm drive` at `driver`.
-fn serve(args: &SimArgs, driver: &str) -> u8 {
+/// How long `--serve --ros` waits for a driver to subscribe.
+const ROS_DRIVER_WAIT: std::time::Duration = std::time::Duration::from_secs(120);
+
+/// `--serve --ros`: the ROS bridge's robot side, and its UDP address.
+fn ros_robot(args: &SimArgs, scenario: &Scenario) -> Result<(Bridge, String), u8> {
+    let mut robot = match &args.robot {
+        Some(path) => RobotFile::load(path)?,
+        None => RobotFile::default(),
+    };
+    robot.sonar = scenario.sonar.clone();
+    robot.robot = scenario.robot;
+    if robot.ros.scan.is_none() && robot.ros.ranges.len() != robot.sonar.angles_deg.len() {
+        robot.ros.ranges = RobotFile::default_ranges(robot.sonar.angles_deg.len());
+    }
+    let mut config = bridge::config(&robot, scenario.control_period_s, 0, "127.0.0.1:0");
+    let wait = ROS_REPLY_TIMEOUT.saturating_sub(std::time::Duration::from_secs(1));
+    config["reply_timeout_s"] = serde_json::json!(wait.as_secs_f64());
+    let (bridge, stdout) = Bridge::start("robot", &config).map_err(|why| {
+        fail!("{why}");
+        USAGE
+    })?;
+    match bridge::ready(stdout, ROS_DRIVER_WAIT) {
+        Ok(address) => Ok((bridge, address)),
+        Err(why) => {
+            fail!("{why}");
+            Err(USAGE)
+        }
+    }
+}
+
+/// `--serve`: every run in turn, driven by the `bbfm drive` at `--udp`, or over ROS.
+fn serve(args: &SimArgs) -> u8 {
     let scenarios = match load_scenarios(&args.scenarios) {
         Ok(s) => s,
         Err(code) => return code,
     };
-    let mut remote = match super::drive::robot::RemoteDriver::connect(driver) {
+    let (_bridge, driver) = match (&args.udp, args.ros, scenarios.first()) {
+        (Some(udp), _, _) => (None, udp.clone()),
+        (None, true, Some(first)) => match ros_robot(args, first) {
+            Ok((bridge, address)) => (Some(bridge), address),
+            Err(code) => return code,
+        },
+        _ => {
+            fail!("--serve needs --udp ADDR or --ros");
+            return USAGE;
+        }
+    };
+    let driver = driver.as_str();
+    let timeout = if args.ros {
+        ROS_REPLY_TIMEOUT
+    } else {
+        REPLY_TIMEOUT
+    };
+    let mut remote = match RemoteDriver::connect(driver, timeout) {
         Ok(remote) => remote,
         Err(error) => {
             fail!("cannot reach the driver at {driver}: {error}");
