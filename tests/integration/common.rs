@@ -75,3 +75,23 @@ pub fn bbfm(args: &[&str]) -> std::process::Output {
         .output()
         .expect("the bbfm binary runs")
 }
+
+/// The extended controller's text with its medium-clearance speed cap
+/// (`param slow_u`) set to `value`, whatever the file's own value: an edit
+/// whose effect replay tests can name (guard rule 3).
+pub fn extended_controller_with_slow_u(value: f64) -> String {
+    let rules = std::fs::read_to_string(root().join("rules/bbfm-plus.bbfm")).expect("rules");
+    let edited: String = rules
+        .lines()
+        .map(|line| match line.strip_prefix("param slow_u = ") {
+            Some(rest) => format!(
+                "param slow_u = {value} {}",
+                rest.split_once(' ').map_or("", |(_, range)| range)
+            ),
+            None => line.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_ne!(edited, rules.trim_end(), "the edit changed nothing");
+    edited
+}

@@ -3,7 +3,7 @@
 //! stop command and a message with the driver still running; a recorded
 //! drive replays with zero differences, and an edit is found with its rule.
 
-use crate::common::{bbfm, root};
+use crate::common::{bbfm, extended_controller_with_slow_u, root};
 use serde_json::Value;
 use std::io::{BufRead, BufReader};
 use std::net::UdpSocket;
@@ -107,21 +107,7 @@ fn the_simulated_robot_driven_over_udp_does_what_bbfm_sim_does_and_replays_exact
     assert!(text.contains("u differs in 0, omega in 0"), "{text}");
 
     let edited = std::env::temp_dir().join(format!("bbfm-edited-{}.bbfm", std::process::id()));
-    let rules = std::fs::read_to_string(root().join("rules/bbfm-plus.bbfm")).expect("rules");
-    // The medium-clearance cap lowered to 0.6 m/s, whatever the file's value.
-    let slower: String = rules
-        .lines()
-        .map(|line| match line.strip_prefix("param slow_u = ") {
-            Some(rest) => format!(
-                "param slow_u = 0.6 {}",
-                rest.split_once(' ').map_or("", |(_, range)| range)
-            ),
-            None => line.to_string(),
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    assert_ne!(slower, rules.trim_end(), "the edit changed nothing");
-    std::fs::write(&edited, slower).expect("write");
+    std::fs::write(&edited, extended_controller_with_slow_u(0.6)).expect("write");
     let changed = bbfm(&[
         "replay",
         &log_arg,

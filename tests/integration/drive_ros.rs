@@ -7,7 +7,7 @@
 //! and a message. Skipped with a message where ROS is not installed (failing
 //! instead under BBFM_REQUIRE_ROS=1, as .ci/run sets).
 
-use crate::common::{bbfm, root};
+use crate::common::{bbfm, extended_controller_with_slow_u, root};
 use serde_json::Value;
 use std::io::{BufRead, BufReader, Write};
 use std::os::unix::process::CommandExt;
@@ -299,12 +299,7 @@ fn the_simulated_robot_over_ros_does_what_bbfm_sim_does_and_its_bag_replays() {
         assert!(svg.contains("omega (rad/s)") && svg.contains("recorded"));
     }
     let edited = master.home.join("edited.bbfm");
-    let rules = std::fs::read_to_string(root().join("rules/bbfm-plus.bbfm")).expect("rules");
-    std::fs::write(
-        &edited,
-        rules.replace("param slow_u = 0.8 ", "param slow_u = 0.6 "),
-    )
-    .expect("write");
+    std::fs::write(&edited, extended_controller_with_slow_u(0.6)).expect("write");
     let changed = master.bbfm(&["replay", &bag, "--controller", &edited.to_string_lossy()]);
     let text = String::from_utf8_lossy(&changed.stdout);
     assert_eq!(changed.status.code(), Some(1), "{text}");
