@@ -40,7 +40,7 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
         .map(|(b, h)| h.iter().cloned().fold(0.0, f64::max) >= b.threshold)
         .collect();
     // Each term on each output's grid, once per decision (a cache, not a
-    // table: the tests run this evaluator on 100,000 situations).
+    // table: the tests run this evaluator on tens of thousands of situations).
     let weighted = |o: usize| match &controller.fusion {
         Fusion::Aggregate { outputs, .. } => outputs[o].defuzzifier.is_weighted(),
         _ => false,
@@ -64,20 +64,23 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
         })
         .collect();
     // Eq. (10): behaviour b's set on output o, the max over its rules of the
-    // clipped consequents.
+    // clipped consequents. A rule of strength 0 clips its consequent to 0,
+    // which the max over a set starting at 0 ignores: only the rules that fire
+    // are visited.
     let set = |b: usize, o: usize| -> Vec<f64> {
         let behaviour = &controller.behaviours[b];
-        (0..controller.outputs[o].grid_len())
-            .map(|j| {
-                let mut value = 0.0f64;
-                for (rule, &h) in behaviour.rules.iter().zip(&strengths[b]) {
-                    for c in rule.consequents.iter().filter(|c| c.output == o) {
-                        value = value.max(h.min(sampled[o][c.term][j]));
-                    }
+        let mut values = vec![0.0f64; controller.outputs[o].grid_len()];
+        for (rule, &h) in behaviour.rules.iter().zip(&strengths[b]) {
+            if !fires(h) {
+                continue;
+            }
+            for c in rule.consequents.iter().filter(|c| c.output == o) {
+                for (value, &m) in values.iter_mut().zip(&sampled[o][c.term]) {
+                    *value = value.max(h.min(m));
                 }
-                value
-            })
-            .collect()
+            }
+        }
+        values
     };
     match &controller.fusion {
         Fusion::Aggregate {
@@ -171,6 +174,12 @@ pub fn decide(controller: &Controller, inputs: &[f64]) -> Result<Vec<f64>, Strin
                 .collect())
         }
     }
+}
+
+/// Whether a rule of strength `h` adds to its behaviour's sets (a NaN
+/// strength, which `check` keeps out, is passed on as it is).
+fn fires(h: f64) -> bool {
+    h > 0.0 || h.is_nan()
 }
 
 /// A set over the output's grid as one value, `None` when it is zero everywhere.

@@ -1,5 +1,4 @@
 use super::context::num;
-use super::coverage::strongest_possible;
 use super::{Context, Finding, Findings, Level, Lint};
 use crate::ir::Fusion;
 
@@ -31,7 +30,7 @@ fn check(context: &Context, findings: &mut Findings) {
         let mut strongest = 0.0f64;
         let mut highest = 0.0f64;
         for (r, rule) in behaviour.rules.iter().enumerate() {
-            let h = strongest_possible(context, b, r);
+            let h = context.strongest(b, r);
             strongest = strongest.max(h);
             for k in &rule.consequents {
                 let samples = &context.tables.outputs[k.output].samples[k.term];

@@ -194,6 +194,9 @@ pub struct Context<'a> {
     pub fine_outputs: Vec<Sampled>,
     pub coarse_inputs: Vec<Sampled>,
     rows: Vec<std::sync::OnceLock<Rows>>,
+    /// Per behaviour, the highest strength each rule can reach (three lints
+    /// ask; an expression rule's costs a walk of its inputs' product grid).
+    strongest: Vec<std::sync::OnceLock<Vec<f64>>>,
     /// Per behaviour, whether it or one of its rules has an `allow` attribute.
     has_allow: Vec<bool>,
 }
@@ -227,6 +230,11 @@ impl<'a> Context<'a> {
                 })
                 .collect(),
             rows: controller
+                .behaviours
+                .iter()
+                .map(|_| std::sync::OnceLock::new())
+                .collect(),
+            strongest: controller
                 .behaviours
                 .iter()
                 .map(|_| std::sync::OnceLock::new())
@@ -275,6 +283,16 @@ impl<'a> Context<'a> {
     /// once, on first use).
     pub fn rows(&self, behaviour: usize) -> &Rows {
         self.rows[behaviour].get_or_init(|| Rows::new(self, behaviour))
+    }
+
+    /// The highest strength rule `rule` of `behaviour` can reach (see
+    /// [`super::coverage::strongest_possible`]), computed once per lint run.
+    pub fn strongest(&self, behaviour: usize, rule: usize) -> f64 {
+        self.strongest[behaviour].get_or_init(|| {
+            (0..self.controller.behaviours[behaviour].rules.len())
+                .map(|r| super::coverage::strongest_possible(self, behaviour, r))
+                .collect()
+        })[rule]
     }
 
     /// A rule's conclusion term per output (`None` where it says nothing).

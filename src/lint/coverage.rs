@@ -7,12 +7,12 @@ use super::context::{Context, Sampled, num};
 /// Calls `visit` at every point of the product of `samples` over `inputs`
 /// (above `MAX_WALK` points, at `RANDOM_SAMPLES` seeded random ones), with
 /// the sample index per listed input and the flat membership vector (entries
-/// of other inputs are 0).
+/// of other inputs are 0); the walk stops when `visit` returns `false`.
 pub fn walk(
     context: &Context,
     inputs: &[usize],
     samples: &[Sampled],
-    mut visit: impl FnMut(&[usize], &[f64]),
+    mut visit: impl FnMut(&[usize], &[f64]) -> bool,
 ) {
     let tables = context.tables;
     let mut memberships = vec![0.0; tables.input_terms.len()];
@@ -36,13 +36,17 @@ pub fn walk(
                 index[slot] = (rng.next_u64() % samples[input].points.len() as u64) as usize;
             }
             set(&index, &mut memberships);
-            visit(&index, &memberships);
+            if !visit(&index, &memberships) {
+                return;
+            }
         }
         return;
     }
     loop {
         set(&index, &mut memberships);
-        visit(&index, &memberships);
+        if !visit(&index, &memberships) {
+            return;
+        }
         // Odometer increment.
         let mut slot = 0;
         loop {
@@ -62,7 +66,8 @@ pub fn walk(
 /// The highest strength rule `r` of behaviour `b` can reach. For a
 /// conjunction of cells it is exact up to sampling: the weight times the
 /// minimum over its cells of each term's maximum on the fine grid. For an
-/// expression it is the maximum over the coarse product grid of its inputs.
+/// expression it is the maximum over the coarse product grid of its inputs,
+/// whose walk ends where the rule reaches its weight (a truth is at most 1).
 pub fn strongest_possible(context: &Context, b: usize, r: usize) -> f64 {
     let rule = &context.controller.behaviours[b].rules[r];
     if let Some(cells) = context.cells(rule) {
@@ -84,6 +89,7 @@ pub fn strongest_possible(context: &Context, b: usize, r: usize) -> f64 {
         &context.coarse_inputs,
         |_, memberships| {
             best = best.max(rule.weight * condition.truth(memberships));
+            best < rule.weight
         },
     );
     best
@@ -130,6 +136,7 @@ pub fn uncovered(
             if !covered {
                 gap(index);
             }
+            true
         });
         return;
     };

@@ -1,5 +1,4 @@
 use super::context::num;
-use super::coverage::strongest_possible;
 use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
@@ -19,7 +18,7 @@ Example:
 fn check(context: &Context, findings: &mut Findings) {
     for (b, behaviour) in context.controller.behaviours.iter().enumerate() {
         for (r, rule) in behaviour.rules.iter().enumerate() {
-            let best = strongest_possible(context, b, r);
+            let best = context.strongest(b, r);
             if best <= context.settings.epsilon {
                 findings.push(
                     Finding::new(

@@ -1,5 +1,5 @@
 use super::context::num;
-use super::coverage::{Covering, Gaps, describe_grid, strongest_possible, uncovered};
+use super::coverage::{Covering, Gaps, describe_grid, uncovered};
 use super::{Context, Finding, Findings, Level, Lint};
 
 pub const LINT: Lint = Lint {
@@ -30,7 +30,7 @@ const MAX_REPORTED: usize = 12;
 fn usual_strength(context: &Context, b: usize) -> f64 {
     let rules = context.controller.behaviours[b].rules.len();
     let mut peaks: Vec<f64> = (0..rules)
-        .map(|r| strongest_possible(context, b, r))
+        .map(|r| context.strongest(b, r))
         .filter(|p| p.is_finite())
         .collect();
     if peaks.is_empty() {

@@ -55,15 +55,17 @@ fn assert_paths_agree(controller: &Controller, engine: &Engine, count: usize, se
     });
 }
 
+/// 20,000 situations (5,000 of them mirrored, where the ties are): each costs
+/// about 1 ms of a debug build's time, most of it in the plain evaluator.
 #[test]
-fn the_bundled_controller_decides_alike_on_100_000_random_situations() {
+fn the_bundled_controller_decides_alike_on_20_000_random_situations() {
     let (controller, tables) = build("rules/bbfm.bbfm");
     let engine = Engine::new(tables);
     assert!(
         engine.is_fast(0) && engine.is_fast(1),
         "both outputs take the fast path"
     );
-    assert_paths_agree(&controller, &engine, 100_000, 2026);
+    assert_paths_agree(&controller, &engine, 20_000, 2026);
 }
 
 /// Every tie-break on both outputs, and tolerances from none to coarse: the

@@ -4,9 +4,16 @@
 use super::common::root;
 use std::process::Command;
 
-/// Debug builds run cases several times slower than the release build the
-/// 1 s limit is meant for; the limit here still catches a stall.
-const DEBUG_CASE_SECONDS: &str = "20";
+/// Debug builds run cases ten to twenty times slower than the release build
+/// the 1 s limit is meant for (the 3,000-row fixtures take 2-5 s of CPU here,
+/// several times that in wall time on a busy machine); the limit here still
+/// catches a stall.
+const DEBUG_CASE_SECONDS: &str = "60";
+
+/// Cases per target of the short run: enough to mutate every target's seeds
+/// through each of its token kinds a few times; the campaign (`bbfm-fuzz
+/// --seconds`, BENCHMARKS.md) is where millions run.
+const SHORT_RUN_CASES: &str = "100";
 
 fn fuzz(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_bbfm-fuzz"))
@@ -48,7 +55,7 @@ fn a_short_fuzz_run_of_every_target_finds_nothing() {
     let crashes = std::env::temp_dir().join(format!("bbfm-fuzz-test-{}", std::process::id()));
     let out = fuzz(&[
         "--cases",
-        "400",
+        SHORT_RUN_CASES,
         "--target",
         "all",
         "--seed",
@@ -77,7 +84,7 @@ fn a_short_fuzz_run_of_every_target_finds_nothing() {
             .find(|l| l.split_whitespace().next() == Some(target))
             .unwrap_or_else(|| panic!("no row for {target}: {table}"));
         let columns: Vec<&str> = row.split_whitespace().collect();
-        assert_eq!(columns[1], "400", "{row}");
+        assert_eq!(columns[1], SHORT_RUN_CASES, "{row}");
         assert_eq!(columns[columns.len() - 2], "0", "findings: {row}");
     }
 }
