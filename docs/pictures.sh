@@ -15,3 +15,8 @@ mkdir -p "$out"
   --set alpha=0.3 --set rho=5 --set e_d=-0.1 --plot "$out/fusion-cdb.png"
 sed 's/^     6: N N M -  => M No/     6: N N M -  => M Po/' rules/bbfm.bbfm > target/bbfm-edited.bbfm
 "$bbfm" diff rules/bbfm.bbfm target/bbfm-edited.bbfm --grid 7 --plot "$out/diff-omega.png" || true
+"$bbfm" sim scenarios/scenario3.toml --controller rules/bbfm.bbfm --out target/pictures-sim > /dev/null
+cp target/pictures-sim/scenario3-paths.png "$out/sim-paths.png"
+cp target/pictures-sim/scenario3-seed1-velocities.png "$out/sim-velocities.png"
+"$bbfm" compare scenarios/scenario3.toml --out target/pictures-compare > /dev/null
+cp target/pictures-compare/scenario3-compare.png "$out/compare.png"

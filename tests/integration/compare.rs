@@ -94,6 +94,20 @@ fn the_local_minimum_claim_as_it_stands_in_our_scenario_3() {
         text.contains("Does not agree with the paper:\n\n- bbfm-no-lm: the paper says failed"),
         "{text}"
     );
+    // Reaching in some of the runs is not the paper's "reached": the report
+    // files it as mixed and states the rule it applied.
+    if with > 0.2 && with < 0.8 {
+        assert!(
+            text.contains(
+                "Mixed (neither agrees nor disagrees):\n\n- bbfm: the paper says reached"
+            ),
+            "{text}"
+        );
+    }
+    assert!(
+        text.contains("when at least 80% of our runs reach the target"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -1,5 +1,6 @@
-//! `bbfm plot` and `bbfm surface`: the structure of the SVG they write (the
-//! text a reader sees and how many marks of each kind), not its pixels.
+//! `bbfm plot`, `bbfm surface` and the sim and compare figures: the
+//! structure of the SVG they write (the text a reader sees and how many marks
+//! of each kind), not its pixels.
 
 use super::common::bbfm;
 use std::path::PathBuf;
@@ -356,4 +357,83 @@ fn diff_draws_the_difference_around_its_largest_one() {
         shape.contains("omega in NEW - in OLD over d_l and d_f"),
         "{shape}"
     );
+}
+
+/// The texts of an SVG file, as a reader sees them.
+fn texts(path: &std::path::Path) -> Vec<String> {
+    let svg = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let shape = structure(&svg);
+    shape
+        .split_once("texts:\n")
+        .map_or(Vec::new(), |(_, t)| t.lines().map(str::to_string).collect())
+}
+
+#[test]
+fn sim_figures_have_a_legend_of_runs_and_outcomes_and_one_axis_per_command() {
+    let dir = scratch("sim");
+    let out = dir.to_string_lossy().into_owned();
+    run_ok(&[
+        "sim",
+        "scenarios/scenario1.toml",
+        "--controller",
+        "rules/bbfm.bbfm",
+        "--runs",
+        "2",
+        "--out",
+        &out,
+    ]);
+    let paths = texts(&dir.join("scenario1-paths.svg"));
+    assert!(paths[0].starts_with("scenario1: 2 runs: "), "{paths:?}");
+    for run in ["run 1: ", "run 2: "] {
+        assert!(
+            paths.iter().any(|t| t.starts_with(run)),
+            "no `{run}` in {paths:?}"
+        );
+    }
+    for key in [
+        "start",
+        "target",
+        "end: reached",
+        "end: collision",
+        "end: stuck",
+        "end: timeout",
+        "sonar cones (run 1)",
+    ] {
+        assert!(paths.iter().any(|t| t == key), "no `{key}` in {paths:?}");
+    }
+    let velocities = texts(&dir.join("scenario1-seed1-velocities.svg"));
+    for label in ["u (m/s)", "omega (rad/s)", "t (s)"] {
+        assert_eq!(
+            velocities.iter().filter(|t| *t == label).count(),
+            1,
+            "{label} in {velocities:?}"
+        );
+    }
+}
+
+#[test]
+fn the_compare_figure_has_one_panel_per_controller() {
+    let dir = scratch("compare");
+    let out = dir.to_string_lossy().into_owned();
+    run_ok(&[
+        "compare",
+        "scenarios/scenario1.toml",
+        "--controllers",
+        "bbfm,potential-field",
+        "--runs",
+        "1",
+        "--out",
+        &out,
+    ]);
+    let figure = texts(&dir.join("scenario1-compare.svg"));
+    assert_eq!(
+        figure[0], "scenario1: one panel per controller",
+        "{figure:?}"
+    );
+    let panels: Vec<&String> = figure.iter().filter(|t| t.contains(": 1 runs: ")).collect();
+    assert_eq!(panels.len(), 2, "{figure:?}");
+    assert!(panels[0].starts_with("bbfm: ") && panels[1].starts_with("potential-field: "));
+    // Each panel has its own axes and its own key of outcomes.
+    assert_eq!(figure.iter().filter(|t| *t == "x (m)").count(), 2);
+    assert_eq!(figure.iter().filter(|t| *t == "end: stuck").count(), 2);
 }

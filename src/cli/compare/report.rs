@@ -42,9 +42,31 @@ const INDICES: [Index; 5] = [
     ("u average (m/s)", |s| s.u_avg, |p| p.u_avg),
 ];
 
-/// A run counts as a success for the comparison when at least half reach.
-fn succeeded(summary: &Summary) -> bool {
-    summary.success_rate >= 0.5
+/// The verdict rule on outcomes: the paper reports one outcome per controller
+/// and scenario; ours agrees with "reached" when at least this share of our
+/// runs reach, with "failed" when at most `1 - AGREE_SHARE` do, and is mixed
+/// between the two (neither agreeing nor not).
+const AGREE_SHARE: f64 = 0.8;
+
+/// The rule as the report states it.
+fn outcome_rule() -> String {
+    format!(
+        "Outcomes: ours agrees with the paper's \"reached\" when at least {:.0}% of our runs reach the target, with its \"failed\" when at most {:.0}% do; in between it is mixed. Orderings: ours agrees when our means are in the paper's order.",
+        100.0 * AGREE_SHARE,
+        100.0 * (1.0 - AGREE_SHARE)
+    )
+}
+
+/// Whether our runs agree with the paper's outcome: `Some(true)`, `Some(false)`, or mixed.
+fn outcome_agrees(summary: &Summary, paper: PaperOutcome) -> Option<bool> {
+    let reached = if summary.success_rate >= AGREE_SHARE {
+        true
+    } else if summary.success_rate <= 1.0 - AGREE_SHARE {
+        false
+    } else {
+        return None;
+    };
+    Some(reached == (paper == PaperOutcome::Reached))
 }
 
 impl Comparison<'_> {
@@ -103,6 +125,7 @@ impl Comparison<'_> {
     fn verdict(&self, s: usize) -> String {
         let mut agree = Vec::new();
         let mut disagree = Vec::new();
+        let mut mixed = Vec::new();
         for c in 0..self.names.len() {
             let Some(outcome) = self.paper(s, c).and_then(|p| p.outcome) else {
                 continue;
@@ -119,10 +142,10 @@ impl Comparison<'_> {
                 100.0 * ours.success_rate,
                 ours.runs
             );
-            if succeeded(ours) == (outcome == PaperOutcome::Reached) {
-                agree.push(text);
-            } else {
-                disagree.push(text);
+            match outcome_agrees(ours, outcome) {
+                Some(true) => agree.push(text),
+                Some(false) => disagree.push(text),
+                None => mixed.push(text),
             }
         }
         // Orderings: where the paper gives an index for two controllers, is our order the same?
@@ -180,6 +203,13 @@ impl Comparison<'_> {
                 let _ = writeln!(out, "- {line}");
             }
         }
+        if !mixed.is_empty() {
+            let _ = writeln!(out, "\nMixed (neither agrees nor disagrees):\n");
+            for line in &mixed {
+                let _ = writeln!(out, "- {line}");
+            }
+        }
+        let _ = writeln!(out, "\n{}", outcome_rule());
         out.push_str("\nOur indices are means over all runs, reached or not; the paper's are its Tables. The worlds are reconstructions (see each scenario file), so only orderings and outcomes, not the values, can be expected to carry over.\n");
         out
     }
