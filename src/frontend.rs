@@ -134,6 +134,21 @@ pub fn build(source: &SourceFile) -> Result<(Controller, Tables), Vec<Diagnostic
 }
 
 /// `build` for a file in `format`.
+/// `build_as` of the FCL function block named `block` among a file's several.
+pub fn build_fcl_block(
+    source: &SourceFile,
+    block: &str,
+) -> Result<(Controller, Tables), Vec<Diagnostic>> {
+    let (controller, mut diagnostics) =
+        crate::interchange::fcl::import_block(&source.text, Some(block));
+    diagnostics.extend(check(&controller));
+    if diagnostics.iter().any(Diagnostic::is_error) {
+        return Err(diagnostics);
+    }
+    let tables = compile(&controller);
+    Ok((controller, tables))
+}
+
 pub fn build_as(
     source: &SourceFile,
     format: Format,

@@ -5,6 +5,10 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod formula;
+
+pub use formula::Formula;
+
 /// The shape of a linguistic term's membership function.
 ///
 /// Parameters are in the units of the variable's universe. The formulas follow
@@ -87,6 +91,11 @@ pub enum Shape {
         coefficients: Vec<f64>,
         constant: f64,
     },
+    /// A formula (fuzzylite's Function): of x alone a membership function
+    /// like any other; reading a variable's value, a Takagi-Sugeno
+    /// consequent that, like `Linear`, only a weighted defuzzifier evaluates
+    /// (`weighted_value`), with x its degree.
+    Function { formula: Formula },
 }
 
 /// Why a shape could not be built from a name and its arguments.
@@ -648,6 +657,7 @@ impl Shape {
             Shape::SemiEllipse { .. } => "semi_ellipse",
             Shape::Arc { .. } => "arc",
             Shape::Linear { .. } => "linear",
+            Shape::Function { .. } => "function",
         }
     }
 
@@ -697,13 +707,30 @@ impl Shape {
                 ref coefficients,
                 constant,
             } => coefficients.iter().copied().chain([constant]).collect(),
+            Shape::Function { .. } => Vec::new(),
         }
     }
 
     /// Whether the term's value depends on the inputs rather than on x (a
     /// `Linear`): it is then no membership function and is never sampled.
     pub fn depends_on_inputs(&self) -> bool {
-        matches!(self, Shape::Linear { .. })
+        match self {
+            Shape::Linear { .. } => true,
+            Shape::Function { formula } => formula.reads_variables(),
+            _ => false,
+        }
+    }
+
+    /// A Takagi-Sugeno consequent's value at degree `w`: `linear_value` on
+    /// the inputs, a function's formula at x = w with `values` (the inputs
+    /// in order, then the outputs' values so far), else the membership of w.
+    pub fn weighted_value(&self, w: f64, inputs: &[f64], values: &[f64]) -> f64 {
+        match self {
+            Shape::Function { formula } => formula.evaluate(w, values),
+            shape => shape
+                .linear_value(inputs)
+                .unwrap_or_else(|| shape.membership(w)),
+        }
     }
 
     /// A Takagi-Sugeno consequent's value for the input values `inputs` (in
@@ -803,6 +830,8 @@ impl Shape {
             Shape::Discrete { ref points } => interpolate(points, x),
             // Not a function of x: NaN marks any misuse (see `Shape::Linear`).
             Shape::Linear { .. } => f64::NAN,
+            // A variable read here has no value: NaN, as for `Linear`.
+            Shape::Function { ref formula } => formula.evaluate(x, &[]),
             ref shape => fuzzylite_membership(shape, x),
         }
     }

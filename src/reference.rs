@@ -298,6 +298,13 @@ fn aggregate(
             }
         }
     }
+    // What a function term reads: the inputs, then the outputs decided so
+    // far (NaN for the later ones: this evaluator has no last decision).
+    let mut values: Vec<f64> = x
+        .iter()
+        .copied()
+        .chain(controller.outputs.iter().map(|_| f64::NAN))
+        .collect();
     controller
         .outputs
         .iter()
@@ -329,6 +336,9 @@ fn aggregate(
                                 constant,
                             },
                         ) => coefficients.iter().zip(x).map(|(c, v)| c * v).sum::<f64>() + constant,
+                        (_, crate::membership::Shape::Function { formula }) => {
+                            formula.evaluate(w, &values)
+                        }
                         (_, shape) => shape.membership(w),
                     };
                     (w, z)
@@ -365,6 +375,7 @@ fn aggregate(
             if settings.lock_range {
                 value = clamp(value, output.min, output.max);
             }
+            values[x.len() + o] = value;
             value
         })
         .collect()

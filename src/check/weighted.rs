@@ -1,5 +1,6 @@
 //! Takagi-Sugeno and Tsukamoto checks: a `linear` term's value comes from
-//! the inputs, so only a weighted defuzzifier of the aggregate fusion may
+//! the inputs (and a `function` term's that reads variables from them), a
+//! function term divides by no known zero, so only a weighted defuzzifier of the aggregate fusion may
 //! evaluate it; a weighted defuzzifier needs the aggregate fusion; its type
 //! must be inferable, and a Tsukamoto output's terms monotonic.
 
@@ -14,9 +15,24 @@ pub fn check(controller: &Controller, diagnostics: &mut Vec<Diagnostic>) {
             diagnostics.push(
                 Problem::LinearOnInput {
                     term: name(input, &term.name),
+                    shape: term.shape.name(),
                 }
                 .at(term.span),
             );
+        }
+    }
+    for variable in controller.inputs.iter().chain(&controller.outputs) {
+        for term in &variable.terms {
+            if let Shape::Function { formula } = &term.shape {
+                for _ in formula.zero_divisors() {
+                    diagnostics.push(
+                        Problem::FormulaDivisionByZero {
+                            term: name(variable, &term.name),
+                        }
+                        .at(term.args_span),
+                    );
+                }
+            }
         }
     }
     for output in &controller.outputs {
@@ -91,6 +107,7 @@ fn linear_not_weighted(output: &Variable, why: &str, diagnostics: &mut Vec<Diagn
             Problem::LinearNotWeighted {
                 term: name(output, &term.name),
                 why: why.into(),
+                shape: term.shape.name(),
             }
             .at(term.span),
         );

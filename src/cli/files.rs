@@ -64,8 +64,17 @@ pub fn report(file: &SourceFile, diagnostics: &[Diagnostic]) {
 
 /// Reads, checks and compiles a rule file; reports and returns the exit code on failure.
 pub fn load(path: &Path) -> Result<(SourceFile, Controller, Tables), u8> {
+    load_block(path, None)
+}
+
+/// `load`, of the FCL function block `block` where one is named.
+fn load_block(path: &Path, block: Option<&str>) -> Result<(SourceFile, Controller, Tables), u8> {
     let source = read_source(path)?;
-    match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
+    let built = match block {
+        Some(block) => crate::frontend::build_fcl_block(&source, block),
+        None => crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)),
+    };
+    match built {
         // `check` only warns; a command that runs the controller refuses it.
         Ok((controller, tables)) => match crate::check::not_a_controller(&controller) {
             Some(missing) => {
@@ -92,8 +101,9 @@ pub fn parse_tolerance(text: &str) -> Result<f64, String> {
 
 /// `--profile NAME`: another tool's conventions for an imported engine.
 pub fn parse_profile(name: &str) -> Result<Profile, String> {
-    Profile::from_name(name)
-        .ok_or_else(|| format!("`{name}` is not a profile (fuzzylite, pyfuzzylite or matlab)"))
+    Profile::from_name(name).ok_or_else(|| {
+        format!("`{name}` is not a profile (fuzzylite, pyfuzzylite, matlab or jfuzzylogic)")
+    })
 }
 
 /// Applies `profile` to an imported engine; a controller without the
@@ -108,6 +118,14 @@ pub fn apply_profile(path: &Path, controller: &mut Controller, profile: Profile)
         );
         return Err(USAGE);
     }
+    // jFuzzyLogic's universes come from the file's text (what it drops).
+    if profile == Profile::Jfuzzylogic
+        && crate::frontend::Format::of(&path.display().to_string()) == crate::frontend::Format::Fcl
+        && let Ok(text) = std::fs::read_to_string(path)
+    {
+        let universes = crate::interchange::fcl::jfuzzylogic_universes(&text, controller);
+        crate::interchange::profile::apply_universes(controller, &universes);
+    }
     crate::interchange::profile::apply(profile, controller);
     Ok(())
 }
@@ -120,7 +138,16 @@ pub fn load_with(
     fusion: Option<&str>,
     profile: Option<Profile>,
 ) -> Result<(SourceFile, Controller, Tables), u8> {
-    let (source, mut controller, mut tables) = load(path)?;
+    // An FCL file of several function blocks: `--fusion` names the block.
+    let block = fusion.filter(|name| {
+        crate::frontend::Format::of(&path.display().to_string()) == crate::frontend::Format::Fcl
+            && std::fs::read_to_string(path).is_ok_and(|text| {
+                let names = crate::interchange::fcl::block_names(&text);
+                names.len() > 1 && names.iter().any(|n| n == name)
+            })
+    });
+    let (source, mut controller, mut tables) = load_block(path, block)?;
+    let fusion = if block.is_some() { None } else { fusion };
     if let Some(profile) = profile {
         apply_profile(path, &mut controller, profile)?;
         tables = crate::compile::compile(&controller);

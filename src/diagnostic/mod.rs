@@ -199,6 +199,29 @@ pub enum Problem {
     ParameterInDeclaration {
         name: String,
     },
+    /// A call in a formula of a function no formula knows.
+    UnknownFormulaFunction {
+        name: String,
+    },
+    /// A formula's function given the wrong number of arguments.
+    FormulaArity {
+        function: String,
+        expected: usize,
+        found: usize,
+    },
+    /// A name in a formula that is neither `x` nor a variable.
+    UnknownFormulaName {
+        name: String,
+        known: Vec<String>,
+    },
+    /// A formula of fuzzylite's (FLL, FIS, FCL) its parser rejects.
+    FormulaSyntax {
+        why: String,
+    },
+    /// A division (or remainder) by a divisor known to be 0.
+    FormulaDivisionByZero {
+        term: String,
+    },
     // Numbers.
     NotFinite,
     SigmaNotPositive {
@@ -272,6 +295,10 @@ pub enum Problem {
     /// An FLL construct bbfm cannot import (yet), named as the file writes it.
     FllUnsupported {
         construct: String,
+    },
+    /// An FLL term class fuzzylite does not have (a typo, or a custom class).
+    FllUnknownTermClass {
+        class: String,
     },
     /// A malformed FLL line: what was expected there.
     FllSyntax {
@@ -367,12 +394,15 @@ pub enum Problem {
     /// A `linear` term on an input: its value is computed from the inputs.
     LinearOnInput {
         term: String,
+        /// `linear`, or `function` for a formula reading variables.
+        shape: &'static str,
     },
     /// A `linear` term on an output that no weighted defuzzifier of the
     /// aggregate fusion evaluates (`why` says what evaluates it instead).
     LinearNotWeighted {
         term: String,
         why: String,
+        shape: &'static str,
     },
     /// A weighted defuzzifier (Takagi-Sugeno, Tsukamoto) outside the
     /// aggregate fusion.
@@ -454,6 +484,14 @@ pub fn misspelt_keyword(word: &str, keywords: &[&'static str]) -> Option<String>
     crate::suggest::closest(word, keywords.iter().copied())
 }
 
+/// fuzzylite's term classes, as FLL names them (`Triangle`, `Function`).
+fn fuzzylite_term_classes() -> impl Iterator<Item = &'static str> + Clone {
+    crate::membership::SHAPES
+        .iter()
+        .filter_map(|row| row.fuzzylite.map(|f| f.name))
+        .chain(["Function"])
+}
+
 /// The maximum number of points of an output grid.
 pub const MAX_GRID_POINTS: usize = 1_000_000;
 
@@ -506,6 +544,11 @@ impl Problem {
             RepeatedSetting { .. } => "E0120",
             UnknownParameter { .. } => "E0140",
             ParameterInDeclaration { .. } => "E0141",
+            UnknownFormulaFunction { .. } => "E0143",
+            FormulaArity { .. } => "E0144",
+            UnknownFormulaName { .. } => "E0145",
+            FormulaSyntax { .. } => "E0519",
+            FormulaDivisionByZero { .. } => "E0218",
             ParameterOutOfRange { .. } => "E0216",
             EmptyParameterRange { .. } => "E0217",
             NotFinite => "E0201",
@@ -525,7 +568,7 @@ impl Problem {
             MapInvalid { .. } => "E0403",
             ControllersInvalid { .. } => "E0404",
             TooLarge { .. } => "E0209",
-            FllUnsupported { .. } => "E0501",
+            FllUnsupported { .. } | FllUnknownTermClass { .. } => "E0501",
             FllSyntax { .. } => "E0502",
             FllUnknownName { .. } => "E0503",
             FllDuplicate { .. } => "E0504",
@@ -862,6 +905,52 @@ impl Problem {
                 "set again here".into(),
                 Some("keep one".into()),
             ),
+            UnknownFormulaFunction { name } => (
+                format!("unknown function `{name}` in a formula"),
+                "not a function of formulas".into(),
+                Some(
+                    match crate::suggest::closest(
+                        name,
+                        crate::membership::formula::Op::function_names(),
+                    ) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "the functions are {}",
+                            crate::membership::formula::Op::function_names()
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    },
+                ),
+            ),
+            FormulaArity { function, expected, found } => (
+                format!(
+                    "`{function}` takes {expected} argument{}, found {found}",
+                    if *expected == 1 { "" } else { "s" }
+                ),
+                format!("expected {expected}"),
+                None,
+            ),
+            UnknownFormulaName { name, known } => (
+                format!("unknown name `{name}` in a formula"),
+                "neither `x` nor a variable".into(),
+                Some(
+                    match crate::suggest::closest(name, known.iter().map(String::as_str)) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => "a formula reads `x` (the term's argument) and the variables by name".into(),
+                    },
+                ),
+            ),
+            FormulaSyntax { why } => (
+                format!("a formula fuzzylite cannot read: {why}"),
+                "here".into(),
+                Some("fuzzylite's formulas: numbers, names, `+ - * / % ^`, `~` and `!` before an operand, `and`, `or` and its functions with brackets (`sin(x)`, `lt(x, 1)`)".into()),
+            ),
+            FormulaDivisionByZero { term } => (
+                format!("the function term `{term}` divides by zero"),
+                "this divisor is always 0".into(),
+                Some("the term would be infinite or NaN wherever this part is evaluated".into()),
+            ),
             UnknownParameter { name, known } => (
                 format!("unknown parameter `{name}`"),
                 "no `param` declares this name".into(),
@@ -1006,6 +1095,19 @@ impl Problem {
                 "not supported".into(),
                 Some("the FLL subset bbfm reads is listed in README's section `fuzzylite engines (FLL)`".into()),
             ),
+            FllUnknownTermClass { class } => (
+                format!("bbfm cannot import the term shape `{class}` yet"),
+                "not a term class of fuzzylite's".into(),
+                Some(
+                    match crate::suggest::closest(class, fuzzylite_term_classes()) {
+                        Some(near) => format!("did you mean `{near}`?"),
+                        None => format!(
+                            "fuzzylite's term classes are {}",
+                            fuzzylite_term_classes().collect::<Vec<_>>().join(", ")
+                        ),
+                    },
+                ),
+            ),
             FllSyntax { expected, found } => (
                 format!("expected {expected}, found `{found}`"),
                 format!("expected {expected}"),
@@ -1121,15 +1223,25 @@ impl Problem {
                 "`AND` binds tighter here".into(),
                 Some("bbfm and fuzzylite bind `AND` tighter than `OR`, jFuzzyLogic reads left to right: add brackets".into()),
             ),
-            LinearOnInput { term } => (
+            LinearOnInput { term, shape: "linear" } => (
                 format!("the input term `{term}` is `linear`, a value computed from the inputs"),
                 "not a membership function".into(),
                 Some("`linear(c1, ..., cn, c0)` is a Takagi-Sugeno conclusion: put it on an output with a weighted defuzzifier".into()),
             ),
-            LinearNotWeighted { term, why } => (
+            LinearOnInput { term, .. } => (
+                format!("the input term `{term}` is a `function` reading variables, a value computed from them"),
+                "not a membership function".into(),
+                Some("a formula that reads variables is a Takagi-Sugeno conclusion: put it on an output with a weighted defuzzifier, or read only `x`".into()),
+            ),
+            LinearNotWeighted { term, why, shape: "linear" } => (
                 format!("the output term `{term}` is `linear`, but {why}"),
                 "no weighted defuzzifier evaluates this term".into(),
                 Some("a `linear` term is a Takagi-Sugeno conclusion: only an imported engine's aggregate fusion with WeightedAverage or WeightedSum (not Tsukamoto) evaluates it".into()),
+            ),
+            LinearNotWeighted { term, why, .. } => (
+                format!("the output term `{term}` is a `function` reading variables, but {why}"),
+                "no weighted defuzzifier evaluates this term".into(),
+                Some("a formula that reads variables is a Takagi-Sugeno conclusion: only an imported engine's aggregate fusion with WeightedAverage or WeightedSum evaluates it; a formula of `x` alone is a membership function anywhere".into()),
             ),
             WeightedOutsideAggregate { output, defuzzifier, fusion } => (
                 format!("output `{output}` is defuzzified by `{defuzzifier}` in a {fusion} fusion"),

@@ -21,6 +21,12 @@ impl Engine {
         for (output, setting) in settings.iter().enumerate() {
             let table = &tables.outputs[output];
             let mut value = if setting.defuzzifier.is_weighted() {
+                // What a function term reads: this decision's values of the
+                // outputs before this one, the last decision's of the others
+                // (fuzzylite's `variable.value` while it defuzzifies in order).
+                let inputs = self.used.len();
+                self.formula_values[..inputs].copy_from_slice(&self.used);
+                self.formula_values[inputs..].copy_from_slice(&self.previous);
                 self.weighted(output, setting)
             } else {
                 let set = &mut self.combined[..table.grid.len()];
@@ -122,9 +128,7 @@ impl Engine {
                 let shape = &table.shapes[t];
                 let z = match setting.weighted {
                     WeightedType::Tsukamoto => shape.tsukamoto(w).unwrap_or(f64::NAN),
-                    _ => shape
-                        .linear_value(inputs)
-                        .unwrap_or_else(|| shape.membership(w)),
+                    _ => shape.weighted_value(w, inputs, &self.formula_values),
                 };
                 (w, z)
             }),

@@ -85,6 +85,9 @@ pub struct Engine {
     zero_index: Vec<usize>,
     /// Aggregate only: each output's last value, for `lock_previous`.
     previous: Vec<f64>,
+    /// Aggregate only: the values a function term reads, the inputs then
+    /// the outputs' latest values (`Shape::weighted_value`).
+    formula_values: Vec<f64>,
 }
 
 impl Engine {
@@ -133,6 +136,7 @@ impl Engine {
                 .map(|o| blend::nearest_zero(&o.grid))
                 .collect(),
             previous: vec![f64::NAN; outputs],
+            formula_values: vec![f64::NAN; tables.inputs.len() + outputs],
             tables,
         }
     }

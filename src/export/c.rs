@@ -327,8 +327,20 @@ fn supported(tables: &Tables) -> Result<(), ExportError> {
             return unsupported("an output variable in a rule's condition");
         }
     }
+    // A formula would need fuzzylite's operations in C: refused by name.
+    for input in &tables.inputs {
+        let terms = &tables.input_terms[input.first_term..][..input.term_names.len()];
+        for (name, shape) in input.term_names.iter().zip(terms) {
+            if matches!(shape, Shape::Function { .. }) {
+                return unsupported(&format!("the function term `{}.{name}`", input.name));
+            }
+        }
+    }
     for output in &tables.outputs {
         for (name, shape) in output.term_names.iter().zip(&output.shapes) {
+            if matches!(shape, Shape::Function { .. }) {
+                return unsupported(&format!("the function term `{}.{name}`", output.name));
+            }
             if shape.depends_on_inputs() {
                 return unsupported(&format!("the linear term `{}.{name}`", output.name));
             }

@@ -25,11 +25,13 @@ impl WeightedType {
     }
 
     /// The kind of one concluded term as pyfuzzylite's `infer_type` sees it:
-    /// Constant and Linear are Takagi-Sugeno, monotonic shapes Tsukamoto,
+    /// Constant, Linear and Function are Takagi-Sugeno, monotonic shapes Tsukamoto,
     /// the rest Automatic (evaluated as `mu(w)`).
     pub fn of(shape: &Shape) -> WeightedType {
         match shape {
-            Shape::Constant { .. } | Shape::Linear { .. } => WeightedType::TakagiSugeno,
+            Shape::Constant { .. } | Shape::Linear { .. } | Shape::Function { .. } => {
+                WeightedType::TakagiSugeno
+            }
             shape if shape.is_monotonic() => WeightedType::Tsukamoto,
             _ => WeightedType::Automatic,
         }

@@ -119,6 +119,11 @@ impl Writer<'_> {
             self.number(&format!("the maximum of `{name}`"), variable.max),
         );
         let resolution = setting.and_then(|s| s.resolution);
+        if let Some(points) = variable.left_ends {
+            self.problems.push(format!(
+                "output `{name}` is sampled at the left ends of {points} cells (jFuzzyLogic's sampling), which a rule file cannot write"
+            ));
+        }
         let sampling = match (role, variable.midpoints, variable.step) {
             // An aggregate fusion's output without a clause is sampled at
             // fuzzylite's default, and `midpoints N` says the file gave N.
@@ -174,6 +179,21 @@ impl Writer<'_> {
                 ));
             }
             let name = self.name("term", &term.name);
+            if let crate::membership::Shape::Function { formula } = &term.shape {
+                let mut finite = true;
+                formula.visit(&mut |node| {
+                    if let crate::membership::Formula::Number { value } = node {
+                        finite &= value.is_finite();
+                    }
+                });
+                if !finite {
+                    self.problems.push(format!(
+                        "the formula of term `{name}` holds a number that is not finite, which a rule file cannot write"
+                    ));
+                }
+                let _ = writeln!(text, "  {name} = function({})", formula.to_bbfm());
+                continue;
+            }
             let shape = term.shape.name();
             let parameters: Vec<String> = term
                 .shape

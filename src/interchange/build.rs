@@ -23,6 +23,41 @@ pub fn finite(value: f64, span: Span, infinity_allowed: bool) -> Result<f64, Dia
     }
 }
 
+/// fuzzylite's `Function` term of formula `text` (written at `span`).
+// Read once per term, so a large error costs nothing worth boxing.
+#[allow(clippy::result_large_err)]
+pub fn function_term(text: &str, span: Span) -> Result<crate::membership::Shape, Diagnostic> {
+    match super::fuzzylite_formula::parse(text) {
+        Ok(formula) => Ok(crate::membership::Shape::Function { formula }),
+        Err(why) => Err(Problem::FormulaSyntax { why }.at(span)),
+    }
+}
+
+/// An error for each name a function term's formula reads that is neither
+/// `x` nor a variable of the engine (at the term's formula).
+pub fn unknown_formula_names(inputs: &[Variable], outputs: &[Variable]) -> Vec<Diagnostic> {
+    let known: Vec<&str> = inputs
+        .iter()
+        .chain(outputs)
+        .map(|v| v.name.as_str())
+        .collect();
+    let mut diagnostics = Vec::new();
+    for term in inputs.iter().chain(outputs).flat_map(|v| &v.terms) {
+        if let crate::membership::Shape::Function { formula } = &term.shape {
+            for name in crate::ir::formula::unknown_names(formula, &known) {
+                diagnostics.push(
+                    Problem::UnknownFormulaName {
+                        name,
+                        known: known.iter().map(|k| k.to_string()).collect(),
+                    }
+                    .at(term.args_span),
+                );
+            }
+        }
+    }
+    diagnostics
+}
+
 /// A rule as a reader parsed it: all of the IR's rule but its label and place.
 #[derive(Debug, PartialEq)]
 pub struct ParsedRule {
@@ -83,6 +118,8 @@ pub fn controller(
     settings: Vec<AggregateOutput>,
     hedged_conclusions: Vec<HedgedConclusion>,
 ) -> Controller {
+    let (mut inputs, mut outputs) = (inputs, outputs);
+    crate::ir::formula::resolve(&mut inputs, &mut outputs);
     Controller {
         version: IR_VERSION,
         inputs,

@@ -63,6 +63,23 @@ pub fn written(shape: &Shape) -> Option<(&'static str, Vec<f64>)> {
     Some((foreign.name, foreign.from_bbfm(&shape.parameters())))
 }
 
+/// A function term's formula as fuzzylite writes and reads it back
+/// (`Formula::to_fuzzylite`); `Err` for a number fuzzylite's parser cannot
+/// read back (not finite).
+pub fn formula(formula: &crate::membership::Formula) -> Result<String, String> {
+    let mut finite = true;
+    formula.visit(&mut |node| {
+        if let crate::membership::Formula::Number { value } = node {
+            finite &= value.is_finite();
+        }
+    });
+    if finite {
+        Ok(formula.to_fuzzylite())
+    } else {
+        Err("a number that is not finite".into())
+    }
+}
+
 /// `Discrete x1 y1 x2 y2 ... [height]`: pairs, with an odd last number the height.
 fn discrete(p: &[f64]) -> Result<Shape, TermError> {
     let pairs = &p[..p.len() - p.len() % 2];

@@ -8,7 +8,8 @@
 //! several formats share sits here: `build`, the IR every reader builds
 //! (one behaviour per rule block under the aggregate fusion), and
 //! `fuzzylite_terms`, fuzzylite's term names and parameter orders, which FLL
-//! and FCL read and write alike; `refusal`, what the FLL and FCL writers
+//! and FCL read and write alike; `fuzzylite_formula`, fuzzylite's `Function`
+//! formulas as its parser reads them; `refusal`, what the FLL and FCL writers
 //! cannot write and what of the controller it is about.
 
 pub mod bbfm_text;
@@ -16,6 +17,7 @@ mod build;
 pub mod fcl;
 pub mod fis;
 pub mod fll;
+mod fuzzylite_formula;
 mod fuzzylite_terms;
 pub mod profile;
 pub mod refusal;

@@ -28,6 +28,25 @@
 //!   step (max - min) / 100, no midpoints), and an output no rule fires on is
 //!   the middle of its range (evalfis warns "No rules fired ... output set to
 //!   the average of the range").
+//! - `Jfuzzylogic` (jFuzzyLogic 3, pcingola/jFuzzyLogic): an output is
+//!   sampled at 1000 points `min + i (max - min) / 1000`, i = 0..999, the
+//!   left ends of 1000 cells (`DefuzzifierContinuous.DEFAULT_NUMBER_OF_POINTS`,
+//!   `init`, `RuleActivationMethod.imply`), and COG is `sum x m / sum m`
+//!   over them, NaN where the sum is 0 (`DefuzzifierCenterOfGravity`); the
+//!   universe is the output's `RANGE` in `DEFUZZIFY`, else the estimate
+//!   from its terms (`Variable.estimateUniverse`, which the FCL reader takes
+//!   already; jFuzzyLogic drops a `RANGE` in `VAR_OUTPUT`, which
+//!   `apply_universes` models with `fcl::jfuzzylogic_universes`). An
+//!   output NaN leaves unchanged (`Variable.defuzzify` assigns only a number)
+//!   is its `DEFAULT`, set anew before each evaluation (`Variable.reset`),
+//!   or without one the last value: the profile sets `lock previous` where
+//!   the file gives no default. Every rule adds its term, even at degree 0
+//!   (`Rule.evaluate`), as pyfuzzylite. Checked against jFuzzyLogic itself
+//!   (`tests/integration/jfuzzylogic.rs`). Not modelled: its other
+//!   defuzzifiers (COA, MM, LM, RM scan the same 1000 points with their own
+//!   rules), its default `ACCU` (SUM, where the FCL reader takes MAX: the
+//!   IR does not keep whether the file named one), and inputs outside their
+//!   range (jFuzzyLogic warns and evaluates; bbfm clamps).
 //!
 //! C++ 6's and 7's MeanOfMaximum, the middle of the *first* maximal plateau
 //! rather than the mean of every maximiser, comes with the tolerance
@@ -55,21 +74,31 @@ pub const PYFUZZYLITE_RESOLUTION: usize = super::fll::DEFAULT_RESOLUTION;
 /// MATLAB's `NumSamplePoints` - 1: the output range in 100 steps, 101 points.
 pub const MATLAB_STEPS: usize = 100;
 
+/// jFuzzyLogic's `DefuzzifierContinuous.DEFAULT_NUMBER_OF_POINTS`.
+pub const JFUZZYLOGIC_POINTS: usize = 1000;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Profile {
     Fuzzylite,
     Pyfuzzylite,
     Matlab,
+    Jfuzzylogic,
 }
 
 impl Profile {
-    pub const ALL: [Profile; 3] = [Profile::Fuzzylite, Profile::Pyfuzzylite, Profile::Matlab];
+    pub const ALL: [Profile; 4] = [
+        Profile::Fuzzylite,
+        Profile::Pyfuzzylite,
+        Profile::Matlab,
+        Profile::Jfuzzylogic,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             Profile::Fuzzylite => "fuzzylite",
             Profile::Pyfuzzylite => "pyfuzzylite",
             Profile::Matlab => "matlab",
+            Profile::Jfuzzylogic => "jfuzzylogic",
         }
     }
 
@@ -95,17 +124,21 @@ pub fn apply(profile: Profile, controller: &mut Controller) {
     for (setting, variable) in outputs.iter_mut().zip(&mut controller.outputs) {
         let (threshold, tolerance) = match profile {
             Profile::Fuzzylite => (Some(FUZZYLITE_MACHEPS), FUZZYLITE_MACHEPS),
-            Profile::Pyfuzzylite | Profile::Matlab => (None, 0.0),
+            Profile::Pyfuzzylite | Profile::Matlab | Profile::Jfuzzylogic => (None, 0.0),
         };
         setting.activation_threshold = threshold;
         setting.tolerance = tolerance;
         if profile == Profile::Matlab {
             setting.default = Some(0.5 * (variable.min + variable.max));
         }
+        if profile == Profile::Jfuzzylogic && setting.default.is_none() {
+            setting.lock_previous = true;
+        }
         if setting.defuzzifier.is_weighted() {
             continue;
         }
         let span = variable.max - variable.min;
+        variable.left_ends = None;
         match profile {
             Profile::Fuzzylite | Profile::Pyfuzzylite => {
                 let default = match profile {
@@ -119,6 +152,26 @@ pub fn apply(profile: Profile, controller: &mut Controller) {
             Profile::Matlab => {
                 variable.midpoints = None;
                 variable.step = Some(span / MATLAB_STEPS as f64);
+            }
+            Profile::Jfuzzylogic => {
+                variable.midpoints = None;
+                variable.left_ends = Some(JFUZZYLOGIC_POINTS);
+                variable.step = Some(span / JFUZZYLOGIC_POINTS as f64);
+            }
+        }
+    }
+}
+
+/// Sets each output's universe to the one `universes` gives (jFuzzyLogic's
+/// where it differs from the file's range: `fcl::jfuzzylogic_universes`),
+/// before `apply` samples it.
+pub fn apply_universes(controller: &mut Controller, universes: &[Option<(f64, f64)>]) {
+    for (variable, universe) in controller.outputs.iter_mut().zip(universes) {
+        if let Some((min, max)) = *universe {
+            let cells = variable.grid_len().max(1) as f64;
+            (variable.min, variable.max) = (min, max);
+            if variable.step.is_some() {
+                variable.step = Some((max - min) / cells);
             }
         }
     }
@@ -260,5 +313,19 @@ mod tests {
         assert_eq!(decide(&mut matlab, 0.0), 0.5);
         let mut pyfuzzylite = engine(Profile::Pyfuzzylite, "Centroid", "nan");
         assert!(decide(&mut pyfuzzylite, 0.0).is_nan());
+    }
+
+    #[test]
+    fn jfuzzylogic_sums_1000_left_ends_and_keeps_the_last_value_without_a_default() {
+        // Full strength: mu(x) = x on x = j / 1000, j = 0..999:
+        // sum j^2 / (1000 sum j) = (999 * 1000 * 1999 / 6) / (1000 * 999 * 1000 / 2).
+        let mut jfuzzylogic = engine(Profile::Jfuzzylogic, "Centroid", "nan");
+        let expected = 1999.0 / 3000.0;
+        assert!((decide(&mut jfuzzylogic, 1.0) - expected).abs() < 1e-12);
+        // Nothing fires at x = 0: the last value, as jFuzzyLogic keeps it.
+        assert!((decide(&mut jfuzzylogic, 0.0) - expected).abs() < 1e-12);
+        // With a default, the default.
+        let mut with_default = engine(Profile::Jfuzzylogic, "Centroid", "0.25");
+        assert_eq!(decide(&mut with_default, 0.0), 0.25);
     }
 }

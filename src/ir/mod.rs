@@ -8,6 +8,7 @@
 mod aggregate;
 mod blend;
 mod disable;
+pub mod formula;
 mod lower;
 mod select;
 
@@ -108,6 +109,12 @@ pub struct Variable {
     /// cells of the universe instead of `min, min + step, ...`.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub midpoints: Option<usize>,
+    /// An output sampled jFuzzyLogic's way (`--profile jfuzzylogic`): at
+    /// the left ends of this many equal cells, `min + i (max - min) / n`
+    /// for i = 0..n-1 (`DefuzzifierContinuous`); the rule language cannot
+    /// write it.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub left_ends: Option<usize>,
     pub terms: Vec<Term>,
     #[serde(skip)]
     pub span: Span,
@@ -326,7 +333,7 @@ impl Variable {
     /// The number of grid points of an output's domain: min, min + step, ...
     /// up to max (a last partial step is dropped). 0 for inputs.
     pub fn grid_len(&self) -> usize {
-        if let Some(cells) = self.midpoints {
+        if let Some(cells) = self.midpoints.or(self.left_ends) {
             return cells;
         }
         match self.step {
@@ -344,6 +351,9 @@ impl Variable {
         if let Some(cells) = self.midpoints {
             // fuzzylite's `Op.midpoints`, operation for operation.
             return self.min + (index as f64 + 0.5) * ((self.max - self.min) / cells as f64);
+        }
+        if let Some(cells) = self.left_ends {
+            return self.min + index as f64 * ((self.max - self.min) / cells as f64);
         }
         self.min + index as f64 * self.step.unwrap_or(0.0)
     }

@@ -120,15 +120,37 @@ pub struct TermSet {
     pub span: Span,
 }
 
-/// `N = gaussian(0, 0.3)`.
+/// `N = gaussian(0, 0.3)`, or `F = function(sin(x) / x)` (the shape
+/// `function`, no numbers, the formula).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TermDef {
     pub name: Name,
     pub shape: Name,
     pub args: Vec<Number>,
+    pub formula: Option<FormulaExpr>,
     /// The `( ... )` part, for arity errors.
     pub args_span: Span,
     pub span: Span,
+}
+
+/// A formula as written, before its operators, functions and names are
+/// looked up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FormulaExpr {
+    pub node: FormulaNode,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum FormulaNode {
+    /// A literal (`pi` included); a negated literal is folded into one.
+    Number(f64),
+    /// `x` or a variable's name.
+    Name(Name),
+    /// `sin(x)`.
+    Call { name: Name, args: Vec<FormulaExpr> },
+    /// An operator as written (`+`, `not`, prefix `-` with one operand).
+    Operator { op: String, args: Vec<FormulaExpr> },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

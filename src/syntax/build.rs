@@ -154,6 +154,23 @@ impl<'t> Builder<'t> {
         let term_name = name(inner.next().expect("grammar: term_def has a name"));
         let shape = inner.next().expect("grammar: term_def has a shape");
         let shape_span = span(&shape);
+        if shape.as_rule() == Rule::function_shape {
+            let mut pieces = shape.into_inner();
+            let keyword = pieces
+                .next()
+                .expect("grammar: function_shape has its keyword");
+            let formula_pair = pieces
+                .find(|p| p.as_rule() == Rule::formula)
+                .expect("grammar: function_shape has a formula");
+            return TermDef {
+                name: term_name,
+                args_span: Span::new(span(&keyword).end, shape_span.end),
+                shape: name(keyword),
+                args: Vec::new(),
+                formula: Some(formula(formula_pair)),
+                span: whole,
+            };
+        }
         let mut shape_parts = parts(shape).into_iter();
         let shape_name = name(shape_parts.next().expect("grammar: shape has a name"));
         let args: Vec<Number> = shape_parts.map(number).collect();
@@ -162,6 +179,7 @@ impl<'t> Builder<'t> {
             args_span: Span::new(shape_name.span.end, shape_span.end),
             shape: shape_name,
             args,
+            formula: None,
             span: whole,
         }
     }
@@ -631,6 +649,91 @@ fn parameter(pair: Pair<Rule>) -> Parameter {
 }
 
 /// `factor (* | /) factor ...`, kept as written; `deg` converts to radians.
+/// A formula rule (`formula`, `f_and`, ... `f_atom`) as a tree: binary
+/// levels fold left to right, `^` to the right, a negated literal into one.
+fn formula(pair: Pair<Rule>) -> FormulaExpr {
+    let whole = span(&pair);
+    let rule = pair.as_rule();
+    let text = pair.as_str();
+    let mut inner: Vec<Pair<Rule>> = pair
+        .into_inner()
+        .filter(|p| !matches!(p.as_rule(), Rule::lparen | Rule::rparen | Rule::comma))
+        .collect();
+    match rule {
+        Rule::formula | Rule::f_and | Rule::f_sum | Rule::f_product => {
+            let mut pieces = inner.into_iter();
+            let mut left = formula(pieces.next().expect("grammar: an operand"));
+            while let (Some(op), Some(right)) = (pieces.next(), pieces.next()) {
+                let right = formula(right);
+                let span = Span::new(left.span.start, right.span.end);
+                left = FormulaExpr {
+                    node: FormulaNode::Operator {
+                        op: op.as_str().to_string(),
+                        args: vec![left, right],
+                    },
+                    span,
+                };
+            }
+            left
+        }
+        Rule::f_unary if inner.len() == 2 => {
+            let operand = formula(inner.pop().expect("grammar: an operand"));
+            let op = inner.pop().expect("grammar: an operator");
+            let node = match (op.as_rule(), &operand.node) {
+                (Rule::minus, FormulaNode::Number(v)) => FormulaNode::Number(-v),
+                _ => FormulaNode::Operator {
+                    op: op.as_str().to_string(),
+                    args: vec![operand],
+                },
+            };
+            FormulaExpr { node, span: whole }
+        }
+        Rule::f_power if inner.len() == 3 => {
+            let right = formula(inner.pop().expect("grammar: an exponent"));
+            let op = inner.pop().expect("grammar: `^`");
+            let left = formula(inner.pop().expect("grammar: a base"));
+            FormulaExpr {
+                node: FormulaNode::Operator {
+                    op: op.as_str().to_string(),
+                    args: vec![left, right],
+                },
+                span: whole,
+            }
+        }
+        Rule::f_unary | Rule::f_power | Rule::f_atom => {
+            formula(inner.pop().expect("grammar: one part"))
+        }
+        Rule::f_call => {
+            let mut pieces = inner.into_iter();
+            let callee = name(pieces.next().expect("grammar: a function name"));
+            FormulaExpr {
+                node: FormulaNode::Call {
+                    name: callee,
+                    args: pieces.map(formula).collect(),
+                },
+                span: whole,
+            }
+        }
+        // The grammar only admits decimal literals, which Rust parses (to inf if huge).
+        Rule::float => FormulaExpr {
+            node: FormulaNode::Number(text.parse().unwrap_or(f64::NAN)),
+            span: whole,
+        },
+        Rule::kw_pi => FormulaExpr {
+            node: FormulaNode::Number(std::f64::consts::PI),
+            span: whole,
+        },
+        Rule::name => FormulaExpr {
+            node: FormulaNode::Name(Name {
+                text: text.to_string(),
+                span: whole,
+            }),
+            span: whole,
+        },
+        _ => unreachable!("grammar: no other rule in a formula"),
+    }
+}
+
 fn number(pair: Pair<Rule>) -> Number {
     let whole = span(&pair);
     let mut factors = Vec::new();

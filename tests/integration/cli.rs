@@ -417,12 +417,12 @@ fn import_writes_an_fll_engine_as_a_rule_file_that_decides_alike() {
 fn import_reports_what_it_cannot_read_and_refuses_unknown_formats() {
     let broken = scratch(
         "broken.fll",
-        b"Engine: e\nInputVariable: x\n  range: 0 1\n  term: a Function x*x\nOutputVariable: y\n  range: 0 one\n",
+        b"Engine: e\nInputVariable: x\n  range: 0 1\n  term: a Sinusoid x*x\nOutputVariable: y\n  range: 0 one\n",
     );
     let out = bbfm(&["import", broken.to_str().expect("utf-8 path")]);
     assert_eq!(out.status.code(), Some(1));
     let errors = text(&out.stderr);
-    assert!(errors.contains("Function"), "{errors}");
+    assert!(errors.contains("Sinusoid"), "{errors}");
     assert!(errors.contains("one"), "{errors}");
     let out = bbfm(&["import", "tests/data/fll/fan.fll", "--from", "matlab"]);
     assert_eq!(out.status.code(), Some(2));

@@ -18,7 +18,7 @@ use std::path::Path;
 const NOT_RULE_FILES: &[&str] = &["takagi_sugeno/matlab/juggler.fll"];
 
 /// The engines that pass today; fewer is a regression.
-const MINIMUM_PASSING: usize = 59;
+const MINIMUM_PASSING: usize = 61;
 
 enum Outcome {
     Skipped(String),

@@ -1,6 +1,7 @@
 //! The error codes of the inputs that are not rule files, each triggered by
 //! a small bad input through the CLI as a user meets it: E03xx (`bbfm eval
-//! --csv`), E04xx (scenario, map and controller files), E05xx (FLL). With
+//! --csv`), E04xx (scenario, map and controller files), E05xx (FLL, with its
+//! formulas). With
 //! the rule-language fixtures (`tests/data/check`) and the FIS and FCL
 //! fixtures, every code of the registry is triggered by some test
 //! (`fixtures::every_registered_code_is_triggered_by_a_test`).
@@ -104,8 +105,20 @@ fn bad_fll_files_are_located_errors() {
         (
             "unsupported",
             "term: cool Ramp 25.000 10.000",
-            "term: cool Function 25.000",
+            "term: cool Sinusoid 25.000",
             "E0501",
+        ),
+        (
+            "formula",
+            "term: cool Ramp 25.000 10.000",
+            "term: cool Function max(0, min(1, (25 - x) / 15)",
+            "E0519",
+        ),
+        (
+            "formula-name",
+            "term: cool Ramp 25.000 10.000",
+            "term: cool Function max(0, min(1, (25 - temperatur) / 15))",
+            "E0145",
         ),
         ("syntax", "  enabled: true\n", "  enabled true ?\n", "E0502"),
         (

@@ -20,7 +20,7 @@ use proptest::prelude::*;
 use std::path::Path;
 
 /// The engines whose round trip runs today; fewer is a regression.
-const MINIMUM_ROUND_TRIPS: usize = 53;
+const MINIMUM_ROUND_TRIPS: usize = 54;
 
 enum Outcome {
     Skipped(String),
@@ -450,4 +450,58 @@ fn jfuzzylogic_style_outputs_without_ranges_read_as_jfuzzylogic_does() {
             row[0]
         );
     }
+}
+
+#[test]
+fn a_file_of_two_function_blocks_is_read_one_block_at_a_time_by_name() {
+    let path = super::common::root().join("tests/data/fcl/jfuzzylogic/two_blocks.fcl");
+    let text = std::fs::read_to_string(&path).expect("the fixture");
+    assert_eq!(fcl::block_names(&text), ["fan", "heater"]);
+    // Unpicked, the second block is an error that says how to pick one.
+    let (_, diagnostics) = fcl::import(&text);
+    let errors: Vec<_> = diagnostics.iter().filter(|d| d.is_error()).collect();
+    assert_eq!(errors.len(), 1, "{errors:?}");
+    assert!(
+        errors[0].message.contains("`fan`, `heater`") && errors[0].message.contains("--fusion"),
+        "{}",
+        errors[0].message
+    );
+    // Picked, each block is what it is alone in a file.
+    let second = text
+        .find("FUNCTION_BLOCK heater")
+        .expect("the second block");
+    for (name, alone) in [("fan", &text[..second]), ("heater", &text[second..])] {
+        let (picked, diagnostics) = fcl::import_block(&text, Some(name));
+        assert!(
+            !diagnostics.iter().any(|d| d.is_error()),
+            "{name}: {diagnostics:?}"
+        );
+        let (single, _) = fcl::import(alone);
+        let ir = |c: &bbfm::ir::Controller| serde_json::to_string(c).expect("serialisable");
+        assert_eq!(ir(&picked), ir(&single), "{name}");
+    }
+    let (_, diagnostics) = fcl::import_block(&text, Some("boiler"));
+    assert!(
+        diagnostics
+            .iter()
+            .any(|d| d.message.contains("named `boiler`") && d.message.contains("`fan`, `heater`")),
+        "{diagnostics:?}"
+    );
+    // The CLI picks the block with `--fusion`, as it picks a named fusion.
+    let eval = |fusion: &str| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_bbfm"))
+            .args(["eval"])
+            .arg(&path)
+            .args(["--fusion", fusion, "--set", "temperature=10"])
+            .output()
+            .expect("bbfm runs");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    assert!(eval("heater").starts_with("power = "));
+    assert!(eval("fan").starts_with("speed = "));
 }

@@ -12,7 +12,7 @@ use bbfm::interchange::fll;
 use bbfm::source::SourceFile;
 
 /// The engines that round-trip today; fewer is a regression.
-const MINIMUM_ROUND_TRIPS: usize = 58;
+const MINIMUM_ROUND_TRIPS: usize = 60;
 
 /// Engines the exporter refuses, by name: juggler has nine output terms
 /// named `out1mf` (fuzzylite's rules mean the last one), which the exporter

@@ -2,8 +2,8 @@
 //! install fuzzylite`, which `.ci/run` does) exports every example engine
 //! pyfuzzylite 8.0.6 ships to FIS and to FCL (`fuzzylite -i E.fll -of fis`),
 //! into a temporary folder: nothing of either project is copied here. Each
-//! file must read into bbfm without errors (but the `Function` terms of
-//! `REFUSED`), and those whose format carries what the engine's numbers
+//! file must read into bbfm without errors (but what `REFUSED` names: today
+//! nothing), and those whose format carries what the engine's numbers
 //! depend on are evaluated on every row of the engine's reference dataset
 //! against pyfuzzylite's numbers, within 1e-6:
 //! - every FCL file: fuzzylite writes each output's range, default, lock
@@ -29,10 +29,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The engines whose exports bbfm refuses, with why.
-const REFUSED: &[(&str, &str)] = &[
-    ("terms/function.fll", "Function terms"),
-    ("takagi_sugeno/approximation.fll", "Function terms"),
-];
+const REFUSED: &[(&str, &str)] = &[];
 
 /// FIS exports that lose what the engine's numbers depend on, beyond what
 /// the module notes can tell from the FLL file.
@@ -422,7 +419,7 @@ fn fuzzylite_reads_the_dialect_fixtures_as_bbfm_does() {
         compared += 1;
     }
     let _ = std::fs::remove_dir_all(&out);
-    assert_eq!(compared, 2);
+    assert_eq!(compared, 3);
 }
 
 /// Engines whose `--profile fuzzylite` numbers differ from fuzzylite C++

@@ -7,7 +7,7 @@ pub const CODES: &[Code] = &[
         code: "E0501",
         name: "fll-unsupported",
         summary: "an FLL construct bbfm does not import",
-        doc: "The file uses a fuzzylite feature bbfm cannot represent; the message names it.\n\nExample: `term: cool Function 25.0` (a Function term).",
+        doc: "The file uses a fuzzylite feature bbfm cannot represent; the message names it.\n\nExample: `term: cool Sinusoid 25.0` (a term class fuzzylite does not have; the help suggests the nearest one).",
     },
     Code {
         code: "E0502",
@@ -74,6 +74,12 @@ pub const CODES: &[Code] = &[
         name: "fis-irregular",
         summary: "a FIS irregularity bbfm reads as MATLAB or fuzzylite does",
         doc: "The file is irregular in a way its tool accepts, and bbfm reads it the same way (a warning): a parameter vector padded with zeros to the longest one (MATLAB's readfis takes the first n values; the warning appears only where a dropped value is not zero), a `NumRules` that disagrees with the rules listed (MATLAB reads every rule line), or a membership function name given twice (the rules name MFs by number, so each means the one it numbers). Fix the file to silence it.\n\nExample: `MF1='low':'trimf',[0 1 2 5]`: MATLAB reads `[0 1 2]`, and the 5 is dropped.",
+    },
+    Code {
+        code: "E0519",
+        name: "formula-syntax",
+        summary: "a fuzzylite `Function` formula its parser rejects",
+        doc: "FLL, FIS and FCL carry fuzzylite's formulas as text, read as fuzzylite reads them: operators are spaced apart first, so a number with an exponent's minus (`1e-3`) or a minus before a number (`(-3)`) is no number; write `0.001` and `~3`. Brackets must match and each operator have its operands.\n\nExample: `term: f Function sin(x`.",
     },
     Code {
         code: "E0531",

@@ -207,4 +207,22 @@ pub const CODES: &[Code] = &[
         summary: "a file with no output, or no behaviour with a rule",
         doc: "Such a file decides nothing. `bbfm check` warns; `bbfm eval`, `sim`, `export` and the other commands that run a controller refuse it with this error. Declare an output and a behaviour with at least one rule (an imported engine needs a rule block with a rule).\n\nExample: an empty file, or a file of `input` and `terms` declarations only.",
     },
+    Code {
+        code: "E0143",
+        name: "unknown-formula-function",
+        summary: "a formula calling a function formulas do not have",
+        doc: "A `function(...)` term's formula calls fuzzylite's functions: abs, fabs, acos, asin, atan, atan2, ceil, cos, cosh, exp, floor, fmod, log, log10, log1p, round, sin, sinh, sqrt, tan, tanh, acosh, asinh, atanh, min, max, and the comparisons gt, ge, eq, neq, le, lt (1 or 0). The help suggests the nearest.\n\nExample: `function(sine(x))`: write `sin(x)`.",
+    },
+    Code {
+        code: "E0144",
+        name: "formula-arity",
+        summary: "a formula's function with the wrong number of arguments",
+        doc: "Each function of a formula takes a fixed number of arguments (`sin` one, `max` and the comparisons two).\n\nExample: `function(max(x))`: write `max(x, 0)`.",
+    },
+    Code {
+        code: "E0145",
+        name: "unknown-formula-name",
+        summary: "a name in a formula that is neither `x` nor a variable",
+        doc: "A formula reads `x` (the term's argument: a point of the universe, or a weighted output's degree) and the controller's inputs and outputs by name. The help suggests the nearest variable.\n\nExample: `function(sin(angel))` with an input `angle`.",
+    },
 ];

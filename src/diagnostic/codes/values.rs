@@ -105,4 +105,10 @@ pub const CODES: &[Code] = &[
         summary: "a `param` range whose low end is above its high end",
         doc: "`in [A, B]` needs A <= B.\n\nExample: `param peak = 0.5 in [1, 0]`: write `in [0, 1]`.",
     },
+    Code {
+        code: "E0218",
+        name: "formula-division-by-zero",
+        summary: "a function term dividing by a divisor that is always 0",
+        doc: "A `/`, `%` or `fmod` whose divisor is made of numbers alone and is 0 gives an infinity or NaN wherever it is evaluated. Divisors that read `x` or a variable are not judged (`sin(x) / x` is NaN at 0 only).\n\nExample: `function(x / (1 - 1))`.",
+    },
 ];

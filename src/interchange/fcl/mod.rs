@@ -9,7 +9,10 @@
 //!
 //! # The subset
 //! - `FUNCTION_BLOCK [name]` ... `END_FUNCTION_BLOCK` (optional, as in
-//!   fuzzylite; one block per file).
+//!   fuzzylite). A file of several blocks (jFuzzyLogic reads each as a
+//!   controller by name) is read one block at a time, picked by name
+//!   (`import_block`, the CLI's `--fusion NAME`); without a name the second
+//!   block is an error that lists the blocks and says how to pick one.
 //! - `VAR_INPUT` / `VAR_OUTPUT`: `name : REAL;`, each optionally followed by
 //!   `RANGE := (min .. max);` (jFuzzyLogic).
 //! - `FUZZIFY name` ... `END_FUZZIFY`: `TERM t := DEFINITION;`,
@@ -43,11 +46,13 @@
 //! low`, fuzzylite's chained engines, as in FLL) and put hedges on a
 //! conclusion (`THEN tip IS very high`; not `not` or `any`).
 //!
+//! fuzzylite's `Function` terms (`TERM f := Function sin(x) / x;`, read by
+//! `interchange::fuzzylite_formula`, its tokens joined by spaces).
+//!
 //! Not supported (each an error naming it): jFuzzyLogic's `COGF`,
-//! `SINGLETONS`, `FUNCTION` and fuzzylite's `Function` terms, shape
+//! `SINGLETONS` and `FUNCTION` terms, shape
 //! parameters naming variables, a disabled variable or block, a type other
-//! than `REAL`, an output without a `RANGE` whose terms bound no universe,
-//! several function blocks.
+//! than `REAL`, an output without a `RANGE` whose terms bound no universe.
 //!
 //! # Defaults and what the readers do differently
 //! bbfm follows fuzzylite wherever a file is read alike by both; where
@@ -108,9 +113,31 @@ use lex::{Kind, Statement, Token};
 use names::Method;
 use settings::syntax;
 
-/// How a file of several function blocks is refused: which block is read,
-/// and what to do with the others.
-const SECOND_BLOCK: &str = "a second `FUNCTION_BLOCK` in one file (bbfm reads the first block only; put each block in a file of its own to read it)";
+/// How a file of several function blocks is refused when none is picked:
+/// which block is read, and how to read another.
+fn second_block(names: &[String]) -> String {
+    let listed: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    format!(
+        "a second `FUNCTION_BLOCK` in one file (its blocks are {}; bbfm reads one block as a controller: pick one by name with `--fusion NAME`, as a named fusion is picked, e.g. `bbfm eval FILE --fusion {}`)",
+        listed.join(", "),
+        names.get(1).map_or("NAME", String::as_str)
+    )
+}
+
+/// The names of the file's function blocks in order (an unnamed one is
+/// `""`); a file without `FUNCTION_BLOCK` has none.
+pub fn block_names(text: &str) -> Vec<String> {
+    let (tokens, _) = lex::tokenize(text);
+    lex::statements(&tokens)
+        .iter()
+        .filter(|s| s.head().is("FUNCTION_BLOCK"))
+        .map(|s| {
+            s.tokens
+                .get(1)
+                .map_or(String::new(), |t| t.text.to_string())
+        })
+        .collect()
+}
 
 /// The output resolution: pyfuzzylite's default, as for FLL.
 pub const DEFAULT_RESOLUTION: usize = super::fll::DEFAULT_RESOLUTION;
@@ -173,11 +200,23 @@ struct Importer<'a> {
     /// Where the open block started, for a missing end keyword.
     block_span: Span,
     function_blocks: usize,
+    /// Every block's name, for the error at a second block.
+    block_names: Vec<String>,
     ended: bool,
 }
 
-/// Reads an FCL function block: the IR it could build and every problem found.
+/// Reads an FCL function block: the IR it could build and every problem
+/// found. A file of several blocks is an error at the second, which says
+/// how to pick one (`import_block`).
 pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
+    import_block(text, None)
+}
+
+/// `import` of the function block named `wanted` among several (jFuzzyLogic
+/// reads every block of a file, each a controller by name); the other
+/// blocks are skipped unread. An unknown name is an error that lists them.
+pub fn import_block(text: &str, wanted: Option<&str>) -> (Controller, Vec<Diagnostic>) {
+    let names = block_names(text);
     let (tokens, unclosed) = lex::tokenize(text);
     let mut importer = Importer {
         inputs: Vec::new(),
@@ -189,6 +228,7 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
         block: Block::Top,
         block_span: Span::default(),
         function_blocks: 0,
+        block_names: names.clone(),
         ended: false,
     };
     for lex::UnclosedComment(span) in unclosed {
@@ -198,11 +238,39 @@ pub fn import(text: &str) -> (Controller, Vec<Diagnostic>) {
             span,
         ));
     }
-    for statement in lex::statements(&tokens) {
+    let mut statements = lex::statements(&tokens);
+    if let Some(wanted) = wanted {
+        let Some(index) = names.iter().position(|n| n == wanted) else {
+            let listed: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+            let construct = format!(
+                "a function block named `{wanted}` (the file's blocks are {})",
+                if listed.is_empty() {
+                    "none".to_string()
+                } else {
+                    listed.join(", ")
+                }
+            );
+            importer.unsupported(construct, Span::new(0, 0));
+            return importer.finish();
+        };
+        // The statements from the chosen block's `FUNCTION_BLOCK` on.
+        let mut starts = statements
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.head().is("FUNCTION_BLOCK"))
+            .map(|(i, _)| i);
+        let start = starts.nth(index).expect("a block of that index");
+        statements.drain(..start);
+    }
+    for statement in statements {
         if importer.ended {
             let head = statement.head();
+            if wanted.is_some() {
+                // The chosen block is read; the ones after it are not.
+                break;
+            }
             let construct = if head.is("FUNCTION_BLOCK") {
-                SECOND_BLOCK.to_string()
+                second_block(&names)
             } else {
                 format!("`{}` after `END_FUNCTION_BLOCK`", head.text)
             };
@@ -257,7 +325,8 @@ impl<'a> Importer<'a> {
         if head.is("FUNCTION_BLOCK") {
             self.function_blocks += 1;
             if self.function_blocks > 1 {
-                self.unsupported(SECOND_BLOCK.into(), head.span);
+                let names = self.block_names.clone();
+                self.unsupported(second_block(&names), head.span);
             }
             return;
         }
@@ -437,6 +506,7 @@ impl<'a> Importer<'a> {
             step: None,
             term_set: None,
             midpoints: None,
+            left_ends: None,
             terms: Vec::new(),
             span: head.span,
             universe_span: head.span,
@@ -735,6 +805,8 @@ impl<'a> Importer<'a> {
                 settings.setting.aggregation = SNorm::UnboundedSum;
             }
         }
+        let unknown = build::unknown_formula_names(&self.inputs, &self.outputs);
+        self.diagnostics.extend(unknown);
         let controller = build::controller(
             self.inputs,
             self.outputs,
@@ -834,3 +906,48 @@ fn set_range(variable: &mut Variable, min: f64, max: f64, span: Span) {
 
 #[cfg(test)]
 mod tests;
+
+/// The universe jFuzzyLogic samples for each output (in the controller's
+/// order) where it is not the range bbfm read: an output whose only `RANGE`
+/// is in its `VAR_OUTPUT` declaration. jFuzzyLogic drops every variable
+/// declaration (`FunctionBlock.fclTreeVariables`: the `else` that would add
+/// the variable belongs to the inner `if (debug)`), so such an output is
+/// created by its `DEFUZZIFY` block without a range and samples the
+/// estimate from its terms (`shapes::estimated_universe`). `--profile
+/// jfuzzylogic` applies these (`profile::apply_universes`).
+pub fn jfuzzylogic_universes(text: &str, controller: &Controller) -> Vec<Option<(f64, f64)>> {
+    let (tokens, _) = lex::tokenize(text);
+    let (mut declared, mut defuzzified) = (Vec::new(), Vec::new());
+    let (mut in_outputs, mut current, mut in_defuzzify): (bool, Option<String>, Option<String>) =
+        (false, None, None);
+    for statement in lex::statements(&tokens) {
+        let head = statement.head();
+        if head.is("VAR_OUTPUT") {
+            in_outputs = true;
+        } else if head.is("END_VAR") {
+            in_outputs = false;
+        } else if head.is("DEFUZZIFY") {
+            in_defuzzify = statement.tokens.get(1).map(|t| t.text.to_string());
+        } else if head.is("END_DEFUZZIFY") {
+            in_defuzzify = None;
+        } else if head.is("RANGE") {
+            if let Some(name) = &in_defuzzify {
+                defuzzified.push(name.clone());
+            } else if in_outputs && let Some(name) = &current {
+                declared.push(name.clone());
+            }
+        } else if in_outputs && head.kind == Kind::Word {
+            current = Some(head.text.to_string());
+        }
+    }
+    controller
+        .outputs
+        .iter()
+        .map(|output| {
+            let dropped = declared.contains(&output.name) && !defuzzified.contains(&output.name);
+            dropped
+                .then(|| shapes::estimated_universe(&output.terms))
+                .flatten()
+        })
+        .collect()
+}

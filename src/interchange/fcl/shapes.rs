@@ -19,6 +19,8 @@
 //!   fuzzylite's Takagi-Sugeno `Linear c1 ... cn [k]` (one coefficient per
 //!   input, then the constant, 0 when left out) is read as in FLL.
 //!
+//! - fuzzylite's `Function FORMULA` (`interchange::fuzzylite_formula`).
+//!
 //! A lone number is fuzzylite's `Constant` (jFuzzyLogic reads it as a
 //! singleton at that value, meant for its `COGS` defuzzifier).
 
@@ -69,6 +71,18 @@ pub fn parse(definition: &[Token], whole: Span, inputs: usize) -> Result<ParsedS
     }
     if first.kind != Kind::Word {
         return Err(syntax("a term definition", &first.found(), first.span));
+    }
+    // fuzzylite's formula, read from its tokens as fuzzylite joins them.
+    if first.text == "Function" {
+        let text: Vec<&str> = definition[1..].iter().map(|t| t.text).collect();
+        let span = match definition.get(1) {
+            Some(second) => Span::new(second.span.start, whole.end),
+            None => first.span,
+        };
+        return Ok(ParsedShape {
+            shape: crate::interchange::build::function_term(&text.join(" "), span)?,
+            param_spans: Vec::new(),
+        });
     }
     // Name an unsupported form before its parameters, which may be a formula.
     let keyword = first.text.to_ascii_lowercase();
@@ -321,7 +335,8 @@ pub fn estimated_universe(terms: &[Term]) -> Option<(f64, f64)> {
             Shape::Concave { .. }
             | Shape::Spike { .. }
             | Shape::Binary { .. }
-            | Shape::Linear { .. } => return None,
+            | Shape::Linear { .. }
+            | Shape::Function { .. } => return None,
         };
         let (low, high) = universe.map_or((low, high), |(l, h)| (l.min(low), h.max(high)));
         universe = Some((low, high));

@@ -114,7 +114,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
         .replace("METHOD : COG;", "METHOD : COGF;")
         .replace(
             "TERM LOW := Triangle 0.000 0.250 0.500",
-            "TERM LOW := Function 1 2",
+            "TERM LOW := FUNCTION 1 2",
         )
         .replace("ACT : MIN;", "ACT : MIN;\n  ENABLED : FALSE;");
     assert_eq!(
@@ -122,7 +122,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
         vec![
             (
                 "E0531",
-                "bbfm cannot import the term form `Function` yet".into()
+                "bbfm cannot import the term form `FUNCTION` yet".into()
             ),
             (
                 "E0531",
@@ -329,7 +329,8 @@ RULEBLOCK r RULE 1 : IF t IS cold THEN v IS open, w IS high; END_RULEBLOCK
 }
 
 /// Two function blocks in one file (one of jFuzzyLogic's own files has
-/// them): the first is read, and the error at the second says how to read it.
+/// them): unpicked, the first is read, and the error at the second lists
+/// the blocks and says how to pick one.
 #[test]
 fn a_second_function_block_says_how_to_read_it() {
     let second = DIMMER.replace("FUNCTION_BLOCK SimpleDimmer", "FUNCTION_BLOCK Other");
@@ -339,7 +340,7 @@ fn a_second_function_block_says_how_to_read_it() {
     assert_eq!(
         messages,
         vec![
-            "bbfm cannot import a second `FUNCTION_BLOCK` in one file (bbfm reads the first block only; put each block in a file of its own to read it) yet"
+            "bbfm cannot import a second `FUNCTION_BLOCK` in one file (its blocks are `SimpleDimmer`, `Other`; bbfm reads one block as a controller: pick one by name with `--fusion NAME`, as a named fusion is picked, e.g. `bbfm eval FILE --fusion Other`) yet"
         ]
     );
 }

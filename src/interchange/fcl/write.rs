@@ -236,6 +236,9 @@ fn shape(term: &Term) -> Result<String, String> {
             .collect();
         return Ok(points.join(" "));
     }
+    if let Shape::Function { formula } = &term.shape {
+        return Ok(format!("Function {}", fuzzylite_terms::formula(formula)?));
+    }
     let Some((class, parameters)) = fuzzylite_terms::written(&term.shape) else {
         return Err("bbfm's singleton shape (fuzzylite has no singleton term)".into());
     };

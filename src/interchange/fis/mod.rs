@@ -271,6 +271,8 @@ impl<'a> Importer<'a> {
         }
         let span = self.rules_title.map(|t| t.span).unwrap_or_default();
         let behaviour = build::behaviour("rules".into(), operators, rules, span);
+        let unknown = build::unknown_formula_names(&inputs, &outputs);
+        self.diagnostics.extend(unknown);
         let controller = build::controller(inputs, outputs, vec![behaviour], settings, hedged);
         (controller, self.diagnostics)
     }

@@ -83,6 +83,10 @@ pub fn parse(line: Piece, variables: &Variables) -> Result<FisRule, Vec<Diagnost
     }
     let antecedent = match (parts.len(), and) {
         (1, _) => parts.remove(0),
+        // MATLAB's OR counts each don't care as 0, so a rule of don't cares
+        // never fires: "not any", which every writer can say (an empty `or`
+        // is no condition the rule language can write).
+        (0, false) => Antecedent::Not(Box::new(Antecedent::And(Vec::new()))),
         (_, true) => Antecedent::And(parts),
         (_, false) => Antecedent::Or(parts),
     };
@@ -256,6 +260,7 @@ mod tests {
             step: None,
             term_set: None,
             midpoints: None,
+            left_ends: None,
             terms: (0..terms)
                 .map(|t| Term {
                     name: format!("t{t}"),
@@ -313,7 +318,12 @@ mod tests {
         assert_eq!(single.antecedent, Antecedent::Is { input: 1, term: 1 });
         assert_eq!(single.consequents.len(), 2);
         let all = rule("0 0, 1 0 (1) : 2").expect("a rule");
-        assert_eq!(all.antecedent, Antecedent::Or(vec![]));
+        assert_eq!(
+            all.antecedent,
+            Antecedent::Not(Box::new(Antecedent::And(vec![])))
+        );
+        let always = rule("0 0, 1 0 (1) : 1").expect("a rule");
+        assert_eq!(always.antecedent, Antecedent::And(vec![]));
         let matlab_style = rule("1.000 2.000 , 1.000 0.000 (1.000) : 1").expect("a rule");
         assert!(matches!(matlab_style.antecedent, Antecedent::And(_)));
     }

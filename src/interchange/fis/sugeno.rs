@@ -53,7 +53,9 @@ impl<'a> Importer<'a> {
                     variable.name,
                     kind.name()
                 ),
-                (Shape::Constant { .. }, _, _)
+                // fuzzylite's Function: a Takagi-Sugeno consequent, or a
+                // membership function of x alone (the checker judges where).
+                (Shape::Constant { .. } | Shape::Function { .. }, _, _)
                 | (_, false, _)
                 | (_, true, Kind::Mamdani | Kind::Tsukamoto | Kind::Hybrid) => {
                     continue;

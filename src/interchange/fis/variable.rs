@@ -25,6 +25,7 @@ impl<'a> Importer<'a> {
                 step: None,
                 term_set: None,
                 midpoints: None,
+                left_ends: None,
                 terms: Vec::new(),
                 span: section.title.span,
                 universe_span: section.title.span,
@@ -135,6 +136,36 @@ impl<'a> Importer<'a> {
                 return (stand_in("", value.span), value);
             }
         };
+        if kind.text == "function" {
+            // fuzzylite's FIS exporter writes `'function',[FORMULA]`.
+            let inner = list.trim();
+            let formula = inner
+                .text
+                .strip_prefix('[')
+                .and_then(|t| t.strip_suffix(']'))
+                .map(|t| inner.slice(1..1 + t.len()));
+            let Some(formula) = formula else {
+                self.diagnostics
+                    .push(list.expected("a formula in brackets `[...]`"));
+                return (stand_in(name.text, name.span), kind);
+            };
+            return match crate::interchange::build::function_term(formula.text, formula.span) {
+                Ok(shape) => (
+                    Term {
+                        name: name.text.to_string(),
+                        shape,
+                        span: name.span,
+                        args_span: list.span,
+                        param_spans: Vec::new(),
+                    },
+                    kind,
+                ),
+                Err(diagnostic) => {
+                    self.diagnostics.push(diagnostic);
+                    (stand_in(name.text, name.span), kind)
+                }
+            };
+        }
         let mut parameters = parameters;
         if let Some(arity) = shapes::arity(kind.text).filter(|&n| parameters.len() > n) {
             let dropped: Vec<(f64, Span)> = parameters
@@ -249,9 +280,8 @@ fn membership_function(value: Piece<'_>) -> Result<Parts<'_>, Vec<Diagnostic>> {
     let (name, rest) = up_to(value, ':').map_err(|e| vec![e])?;
     let (kind, list) = up_to(rest, ',').map_err(|e| vec![e])?;
     if kind.text == "function" {
-        // Its "parameters" are a formula, not numbers: one error, not one per word.
-        let construct = "fuzzylite's `function` term (a formula over the inputs)".to_string();
-        return Err(vec![unsupported(construct, kind.span)]);
+        // Its "parameters" are a formula, not numbers: read by `term`.
+        return Ok((name, kind, Vec::new(), list));
     }
     let parameters = text::vector_with_infinities(list)?;
     Ok((name, kind, parameters, list))

@@ -196,6 +196,7 @@ impl<'a> Importer<'a> {
                     step: None,
                     term_set: None,
                     midpoints: None,
+                    left_ends: None,
                     terms: Vec::new(),
                     span: line.value_span(),
                     universe_span: line.value_span(),
@@ -278,9 +279,11 @@ impl<'a> Importer<'a> {
             "enabled" => self.enabled(&line),
             "range" => match numbers(&line)[..] {
                 [Some((min, min_span)), Some((max, max_span))] => {
+                    // An input may be unbounded (fuzzylite's default, `-inf inf`,
+                    // what an FCL input without `RANGE` is); an output may not.
                     let finite = [(min, min_span), (max, max_span)]
                         .into_iter()
-                        .filter_map(|(v, span)| build::finite(v, span, false).err())
+                        .filter_map(|(v, span)| build::finite(v, span, !output).err())
                         .collect::<Vec<_>>();
                     if !finite.is_empty() {
                         self.diagnostics.extend(finite);
@@ -352,9 +355,19 @@ impl<'a> Importer<'a> {
             self.expected("a term name and shape", line);
             return;
         };
-        // A function term's parameters are a formula, not numbers: name the shape.
+        // A function term's parameters are a formula, not numbers.
+        if kind == "Function" {
+            let start = kind_span.end - line.value_start;
+            let formula = &line.value[start..];
+            let span = Span::new(kind_span.end, line.value_span().end);
+            return match build::function_term(formula, span) {
+                Ok(shape) => self.push_term(output, name, name_span, shape, span, Vec::new()),
+                Err(diagnostic) => self.diagnostics.push(diagnostic),
+            };
+        }
         if kind != "Linear" && fuzzylite_terms::shape(kind, &[]) == Err(TermError::Unsupported) {
-            return self.unsupported(format!("the term shape `{kind}`"), kind_span);
+            let class = kind.to_string();
+            return self.error(Problem::FllUnknownTermClass { class }, kind_span);
         }
         let mut parameters = Vec::new();
         for (index, &(word, span)) in words[2..].iter().enumerate() {
@@ -405,6 +418,26 @@ impl<'a> Importer<'a> {
                 );
             }
         };
+        let param_spans = words[2..].iter().map(|w| w.1).collect();
+        self.push_term(
+            output,
+            name,
+            name_span,
+            shape,
+            line.value_span(),
+            param_spans,
+        );
+    }
+
+    fn push_term(
+        &mut self,
+        output: bool,
+        name: &str,
+        name_span: Span,
+        shape: crate::membership::Shape,
+        args_span: Span,
+        param_spans: Vec<Span>,
+    ) {
         let variable = if output {
             self.outputs.last_mut()
         } else {
@@ -415,8 +448,8 @@ impl<'a> Importer<'a> {
             name: name.to_string(),
             shape,
             span: name_span,
-            args_span: line.value_span(),
-            param_spans: words[2..].iter().map(|w| w.1).collect(),
+            args_span,
+            param_spans,
         });
     }
 
@@ -598,6 +631,8 @@ impl<'a> Importer<'a> {
                 output.midpoints = None;
             }
         }
+        let unknown = build::unknown_formula_names(&self.inputs, &self.outputs);
+        self.diagnostics.extend(unknown);
         let controller = build::controller(
             self.inputs,
             self.outputs,

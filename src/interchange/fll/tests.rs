@@ -46,7 +46,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
         .replace("Centroid 200", "WeightedMedian")
         .replace(
             "term: LOW Triangle 0.000 0.250 0.500",
-            "term: LOW Function 1 + Ambient",
+            "term: LOW Sinusoid 1 2",
         )
         .replace("activation: General", "activation: Threshold > 0.5");
     let (_, diagnostics) = import(&text);
@@ -63,7 +63,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
             ),
             (
                 "E0501",
-                "bbfm cannot import the term shape `Function` yet".into()
+                "bbfm cannot import the term shape `Sinusoid` yet".into()
             ),
             (
                 "E0501",
@@ -73,7 +73,7 @@ fn every_unsupported_construct_is_named_at_its_place() {
         ]
     );
     let at = diagnostics[1].span.start;
-    assert_eq!(&text[at..at + 8], "Function");
+    assert_eq!(&text[at..at + 8], "Sinusoid");
 }
 
 #[test]

@@ -238,6 +238,19 @@ Some(About::variable(&output.name)),format!(
 
     fn terms(&mut self, variable: &Variable) {
         for term in &variable.terms {
+            if let crate::membership::Shape::Function { formula } = &term.shape {
+                match fuzzylite_terms::formula(formula) {
+                    Ok(text) => self.line(&format!("  term: {} Function {text}", term.name)),
+                    Err(why) => self.cannot(
+                        Some(About::term(&variable.name, &term.name)),
+                        format!(
+                            "the formula of term `{}.{}`: {why}",
+                            variable.name, term.name
+                        ),
+                    ),
+                }
+                continue;
+            }
             match fuzzylite_terms::written(&term.shape) {
                 Some((kind, parameters)) => {
                     let mut line = format!("  term: {} {kind}", term.name);

@@ -9,6 +9,7 @@
 //! (terms and variables), `rules` (behaviours, tables, expressions),
 //! `fusion` (the fusion blocks); this file holds the state and the items.
 
+mod formula;
 mod fusion;
 mod parameters;
 mod rules;
@@ -69,6 +70,8 @@ struct Lowering {
     /// Parameters whose declaration failed: uses of them are not reported.
     poisoned_parameters: HashSet<String>,
     tuning: Tuning,
+    /// The variable names formulas read so far, checked once every variable is known.
+    formula_names: Vec<ast::Name>,
 }
 
 /// fuzzylite's integration resolution, the sampling of an aggregate fusion's
@@ -238,6 +241,8 @@ impl Lowering {
                 }
             }
         }
+
+        self.resolve_formulas(&mut inputs, &mut outputs);
 
         let mut behaviour_names = Seen::new("behaviour");
         let mut behaviours = Vec::new();

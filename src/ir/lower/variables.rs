@@ -10,6 +10,21 @@ impl Lowering {
             if !names.insert(&def.name, &mut self.diagnostics) {
                 continue;
             }
+            if let Some(expr) = &def.formula {
+                match self.formula(expr) {
+                    Some(formula) => lowered.terms.push(Term {
+                        name: def.name.text.clone(),
+                        shape: Shape::Function { formula },
+                        span: def.name.span,
+                        args_span: def.args_span,
+                        param_spans: Vec::new(),
+                    }),
+                    None => {
+                        lowered.poisoned.insert(def.name.text.clone());
+                    }
+                }
+                continue;
+            }
             let args: Vec<f64> = def
                 .args
                 .iter()
@@ -133,6 +148,7 @@ impl Lowering {
         self.terms_total += terms.len();
         let variable = Variable {
             midpoints,
+            left_ends: None,
             name: decl.name.text.clone(),
             min,
             max,
