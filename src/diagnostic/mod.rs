@@ -436,6 +436,11 @@ pub enum Problem {
 /// whatever walks a condition (`syntax::MAX_NESTING`).
 pub const MAX_NESTING: usize = 64;
 
+/// How deep a formula's tree may be (`x + x + ...` folds one level per
+/// operator): deeper ones are errors (E0003 in a rule file, E0519 in
+/// fuzzylite's formats), so nothing that walks one recurses far.
+pub const MAX_FORMULA_DEPTH: usize = 256;
+
 /// The words of the rule language that begin an item or a statement, or
 /// join its parts: a misspelt one (`ouput`, `threshhold`, `use`) gets a
 /// did-you-mean in a syntax error.

@@ -152,7 +152,10 @@ pub fn parse(text: &str) -> Result<Formula, String> {
 
 /// pyfuzzylite's `parse` of the postfix queue: operands and applications.
 fn build(queue: &[(&str, Token)], text: &str) -> Result<Formula, String> {
-    let mut stack: Vec<Formula> = Vec::new();
+    // Each operand's tree with its depth, kept within the rule language's
+    // limit so that nothing walking the tree recurses far.
+    let mut stack: Vec<(Formula, usize)> = Vec::new();
+    let limit = crate::diagnostic::MAX_FORMULA_DEPTH;
     for &(word, token) in queue {
         match token {
             Token::Op(row) => {
@@ -164,20 +167,25 @@ fn build(queue: &[(&str, Token)], text: &str) -> Result<Formula, String> {
                         stack.len()
                     ));
                 }
-                let args = stack.split_off(stack.len() - arity);
+                let (args, depths): (Vec<Formula>, Vec<usize>) =
+                    stack.split_off(stack.len() - arity).into_iter().unzip();
+                let depth = depths.into_iter().max().unwrap_or(0) + 1;
+                if depth > limit {
+                    return Err(format!("it nests more than {limit} deep"));
+                }
                 stack.push(match (row.op, args.as_slice()) {
-                    (Op::Negate, [Formula::Number { value }]) => Formula::number(-value),
-                    _ => Formula::apply(row.op, args),
+                    (Op::Negate, [Formula::Number { value }]) => (Formula::number(-value), 1),
+                    _ => (Formula::apply(row.op, args), depth),
                 });
             }
-            Token::Operand("x") => stack.push(Formula::X),
-            Token::Operand("pi") => stack.push(Formula::number(std::f64::consts::PI)),
-            Token::Operand(word) => stack.push(operand(word)?),
+            Token::Operand("x") => stack.push((Formula::X, 1)),
+            Token::Operand("pi") => stack.push((Formula::number(std::f64::consts::PI), 1)),
+            Token::Operand(word) => stack.push((operand(word)?, 1)),
             _ => return Err("mismatching brackets".into()),
         }
     }
     match stack.len() {
-        1 => Ok(stack.pop().expect("one")),
+        1 => Ok(stack.pop().expect("one").0),
         0 => Err("an empty formula".into()),
         _ => Err(format!("`{}` is not one expression", text.trim())),
     }
@@ -251,6 +259,9 @@ mod tests {
         assert!(parse("x x").is_err());
         assert!(parse("").is_err());
         assert!(parse("max(x)").is_err());
+        let deep = vec!["x"; 300].join("+");
+        assert_eq!(parse(&deep), Err("it nests more than 256 deep".into()));
+        assert!(parse(&vec!["x"; 200].join("+")).is_ok());
     }
 
     #[test]

@@ -139,7 +139,12 @@ pub struct TermDef {
 pub struct FormulaExpr {
     pub node: FormulaNode,
     pub span: Span,
+    /// The tree's depth, `usize::MAX` once past `MAX_FORMULA_DEPTH` (the
+    /// tree is then cut short and reported, never walked).
+    pub depth: usize,
 }
+
+pub use crate::diagnostic::MAX_FORMULA_DEPTH;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum FormulaNode {

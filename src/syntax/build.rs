@@ -162,12 +162,24 @@ impl<'t> Builder<'t> {
             let formula_pair = pieces
                 .find(|p| p.as_rule() == Rule::formula)
                 .expect("grammar: function_shape has a formula");
+            let expr = formula(formula_pair);
+            let formula = if expr.depth > MAX_FORMULA_DEPTH {
+                self.diagnostics.push(
+                    crate::diagnostic::Problem::TooDeep {
+                        limit: MAX_FORMULA_DEPTH,
+                    }
+                    .at(expr.span),
+                );
+                None
+            } else {
+                Some(expr)
+            };
             return TermDef {
                 name: term_name,
                 args_span: Span::new(span(&keyword).end, shape_span.end),
                 shape: name(keyword),
                 args: Vec::new(),
-                formula: Some(formula(formula_pair)),
+                formula,
                 span: whole,
             };
         }
@@ -666,12 +678,19 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
             while let (Some(op), Some(right)) = (pieces.next(), pieces.next()) {
                 let right = formula(right);
                 let span = Span::new(left.span.start, right.span.end);
+                let depth = deeper(&[&left, &right]);
+                if depth > MAX_FORMULA_DEPTH {
+                    // Cut short: the rest is not built (a deep tree would
+                    // overflow whatever walks it, dropping it included).
+                    return too_deep(Span::new(left.span.start, whole.end));
+                }
                 left = FormulaExpr {
                     node: FormulaNode::Operator {
                         op: op.as_str().to_string(),
                         args: vec![left, right],
                     },
                     span,
+                    depth,
                 };
             }
             left
@@ -679,6 +698,7 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
         Rule::f_unary if inner.len() == 2 => {
             let operand = formula(inner.pop().expect("grammar: an operand"));
             let op = inner.pop().expect("grammar: an operator");
+            let depth = deeper(&[&operand]);
             let node = match (op.as_rule(), &operand.node) {
                 (Rule::minus, FormulaNode::Number(v)) => FormulaNode::Number(-v),
                 _ => FormulaNode::Operator {
@@ -686,13 +706,18 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
                     args: vec![operand],
                 },
             };
-            FormulaExpr { node, span: whole }
+            FormulaExpr {
+                node,
+                span: whole,
+                depth,
+            }
         }
         Rule::f_power if inner.len() == 3 => {
             let right = formula(inner.pop().expect("grammar: an exponent"));
             let op = inner.pop().expect("grammar: `^`");
             let left = formula(inner.pop().expect("grammar: a base"));
             FormulaExpr {
+                depth: deeper(&[&left, &right]),
                 node: FormulaNode::Operator {
                     op: op.as_str().to_string(),
                     args: vec![left, right],
@@ -706,11 +731,10 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
         Rule::f_call => {
             let mut pieces = inner.into_iter();
             let callee = name(pieces.next().expect("grammar: a function name"));
+            let args: Vec<FormulaExpr> = pieces.map(formula).collect();
             FormulaExpr {
-                node: FormulaNode::Call {
-                    name: callee,
-                    args: pieces.map(formula).collect(),
-                },
+                depth: deeper(&args.iter().collect::<Vec<_>>()),
+                node: FormulaNode::Call { name: callee, args },
                 span: whole,
             }
         }
@@ -718,10 +742,12 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
         Rule::float => FormulaExpr {
             node: FormulaNode::Number(text.parse().unwrap_or(f64::NAN)),
             span: whole,
+            depth: 1,
         },
         Rule::kw_pi => FormulaExpr {
             node: FormulaNode::Number(std::f64::consts::PI),
             span: whole,
+            depth: 1,
         },
         Rule::name => FormulaExpr {
             node: FormulaNode::Name(Name {
@@ -729,8 +755,28 @@ fn formula(pair: Pair<Rule>) -> FormulaExpr {
                 span: whole,
             }),
             span: whole,
+            depth: 1,
         },
         _ => unreachable!("grammar: no other rule in a formula"),
+    }
+}
+
+/// One more than the deepest of `children` (saturating: `usize::MAX` stays).
+fn deeper(children: &[&FormulaExpr]) -> usize {
+    children
+        .iter()
+        .map(|c| c.depth)
+        .max()
+        .unwrap_or(0)
+        .saturating_add(1)
+}
+
+/// What stands for a formula cut short at `MAX_FORMULA_DEPTH`.
+fn too_deep(span: Span) -> FormulaExpr {
+    FormulaExpr {
+        node: FormulaNode::Number(f64::NAN),
+        span,
+        depth: usize::MAX,
     }
 }
 

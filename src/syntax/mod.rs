@@ -22,7 +22,10 @@ pub const MAX_NESTING: usize = crate::diagnostic::MAX_NESTING;
 
 /// Parses a whole file.
 pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
-    if let Some(too_deep) = nesting_error(text).or_else(|| not_chain_error(text)) {
+    if let Some(too_deep) = nesting_error(text)
+        .or_else(|| not_chain_error(text))
+        .or_else(|| formula_chain_error(text))
+    {
         return (File::default(), vec![too_deep]);
     }
     let mut builder = build::Builder::new(text);
@@ -160,6 +163,40 @@ fn not_chain_error(text: &str) -> Option<Diagnostic> {
             if chain > MAX_NESTING {
                 let at = offset + start;
                 return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(at, at + 3)));
+            }
+        }
+        offset += line.len();
+    }
+    None
+}
+
+/// The first `-` of a run longer than `MAX_NESTING` (`- - - x` in a
+/// formula nests like brackets; spaces do not end a run), or the first `^`
+/// past `MAX_NESTING` of one term definition (`x ^ x ^ ...` groups to the
+/// right, so each nests one level; an `=` starts the next definition),
+/// ignoring comments.
+fn formula_chain_error(text: &str) -> Option<Diagnostic> {
+    let (mut run, mut powers) = (0usize, 0usize);
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let code = line.split('#').next().unwrap_or("");
+        for (i, c) in code.char_indices() {
+            if c == '=' {
+                powers = 0;
+            }
+            let count = match c {
+                '-' => &mut run,
+                '^' => &mut powers,
+                c if c.is_whitespace() => continue,
+                _ => {
+                    run = 0;
+                    continue;
+                }
+            };
+            *count += 1;
+            if *count > MAX_NESTING {
+                let at = offset + i;
+                return Some(Problem::TooDeep { limit: MAX_NESTING }.at(Span::new(at, at + 1)));
             }
         }
         offset += line.len();

@@ -176,3 +176,38 @@ fn unclosed_braces_are_marked_and_recovery_stays_linear() {
     let elapsed = start.elapsed();
     assert!(elapsed < std::time::Duration::from_secs(3), "{elapsed:?}");
 }
+
+#[test]
+fn formulas_parse_with_the_languages_precedence_and_deep_ones_are_refused() {
+    let file = ok("input a in [0, 1] { t = function(-x ^ 2 + 3 * sin(x) - -1) }");
+    let Item::Variable(input) = &file.items[0] else {
+        panic!("an input");
+    };
+    let TermSource::Inline(terms) = &input.terms else {
+        panic!("inline terms");
+    };
+    let formula = terms[0].formula.as_ref().expect("a formula");
+    // ((-(x ^ 2)) + (3 * sin(x))) - -1: the negated literal is folded.
+    let FormulaNode::Operator { op, args } = &formula.node else {
+        panic!("an operator");
+    };
+    assert_eq!(op, "-");
+    assert_eq!(args[1].node, FormulaNode::Number(-1.0));
+    let FormulaNode::Operator { op, args } = &args[0].node else {
+        panic!("a sum");
+    };
+    assert_eq!(op, "+");
+    assert!(matches!(&args[0].node, FormulaNode::Operator { op, .. } if op == "-"));
+    for deep in [
+        vec!["x"; 300].join(" + "),
+        format!("{}x", "- ".repeat(70)),
+        vec!["x"; 70].join(" ^ "),
+    ] {
+        let text = format!("input a in [0, 1] {{ t = function({deep}) }}");
+        let (_, diagnostics) = parse(&text);
+        assert!(
+            diagnostics.iter().any(|d| d.code == "E0003"),
+            "{diagnostics:?}"
+        );
+    }
+}

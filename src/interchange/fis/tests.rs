@@ -304,3 +304,24 @@ fn num_rules_that_disagrees_is_a_warning_and_every_rule_is_read() {
         assert_eq!(codes, vec![("E0518", Severity::Warning)], "{declared}");
     }
 }
+
+/// A rule of don't cares: MATLAB's AND counts each as 1 (always fires), its
+/// OR as 0 (never fires); both read back from a rule file.
+#[test]
+fn a_rule_without_conditions_fires_as_matlab_says_and_reads_back() {
+    for (connection, fires) in [("1", true), ("2", false)] {
+        let text = DIMMER.replace("-2, 1 (0.5) : 1", &format!("0, 1 (1) : {connection}"));
+        let (read, diagnostics) = import(&text);
+        assert!(diagnostics.is_empty(), "{diagnostics:?}");
+        let written = crate::interchange::bbfm_text::write(&read, "").expect("a rule file");
+        let (file, syntax) = crate::syntax::parse(&written);
+        let (again, names) = crate::ir::lower(&file);
+        assert!(syntax.is_empty() && names.is_empty(), "{written}");
+        let rule = |c: &Controller| c.behaviours[0].rules[1].antecedent.clone();
+        assert_eq!(rule(&again), rule(&read), "{written}");
+        // At ambient 0.9 only this rule can fire: on `low` (0.5) when it
+        // always fires, else nothing and MATLAB's middle of the range, 1.
+        let reference = crate::reference::decide(&read, &[0.9]).expect("a decision");
+        assert_eq!(reference[0] < 1.0, fires, "{connection}: {reference:?}");
+    }
+}

@@ -213,3 +213,18 @@ fn an_unnamed_rule_block_takes_a_name_no_other_block_has() {
         .collect();
     assert_eq!(names, ["block2", "block2__", "block2_"]);
 }
+
+#[test]
+fn a_misspelt_term_class_gets_a_did_you_mean() {
+    let text = DIMMER.replace(
+        "term: LOW Triangle 0.000 0.250 0.500",
+        "term: LOW Trianlge 0.000 0.250 0.500",
+    );
+    let (_, diagnostics) = import(&text);
+    let typo = diagnostics
+        .iter()
+        .find(|d| d.message.contains("Trianlge"))
+        .expect("the misspelt class");
+    assert_eq!(typo.code, "E0501");
+    assert_eq!(typo.help.as_deref(), Some("did you mean `Triangle`?"));
+}

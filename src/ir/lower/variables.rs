@@ -25,6 +25,11 @@ impl Lowering {
                 }
                 continue;
             }
+            if def.shape.text == "function" && def.args.is_empty() {
+                // A formula cut short (too deep), reported by the parser.
+                lowered.poisoned.insert(def.name.text.clone());
+                continue;
+            }
             let args: Vec<f64> = def
                 .args
                 .iter()
