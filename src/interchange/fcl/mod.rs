@@ -116,12 +116,21 @@ use settings::syntax;
 /// How a file of several function blocks is refused when none is picked:
 /// which block is read, and how to read another.
 fn second_block(names: &[String]) -> String {
-    let listed: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
     format!(
         "a second `FUNCTION_BLOCK` in one file (its blocks are {}; bbfm reads one block as a controller: pick one by name with `--fusion NAME`, as a named fusion is picked, e.g. `bbfm eval FILE --fusion {}`)",
-        listed.join(", "),
+        listed(names),
         names.get(1).map_or("NAME", String::as_str)
     )
+}
+
+/// The first few block names, quoted, and how many more there are.
+fn listed(names: &[String]) -> String {
+    const SHOWN: usize = 5;
+    let mut text: Vec<String> = names.iter().take(SHOWN).map(|n| format!("`{n}`")).collect();
+    if names.len() > SHOWN {
+        text.push(format!("and {} more", names.len() - SHOWN));
+    }
+    text.join(", ")
 }
 
 /// The names of the file's function blocks in order (an unnamed one is
@@ -241,13 +250,12 @@ pub fn import_block(text: &str, wanted: Option<&str>) -> (Controller, Vec<Diagno
     let mut statements = lex::statements(&tokens);
     if let Some(wanted) = wanted {
         let Some(index) = names.iter().position(|n| n == wanted) else {
-            let listed: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
             let construct = format!(
                 "a function block named `{wanted}` (the file's blocks are {})",
-                if listed.is_empty() {
+                if names.is_empty() {
                     "none".to_string()
                 } else {
-                    listed.join(", ")
+                    listed(&names)
                 }
             );
             importer.unsupported(construct, Span::new(0, 0));
@@ -324,7 +332,8 @@ impl<'a> Importer<'a> {
         }
         if head.is("FUNCTION_BLOCK") {
             self.function_blocks += 1;
-            if self.function_blocks > 1 {
+            // Once: the error says how to read any of the others.
+            if self.function_blocks == 2 {
                 let names = self.block_names.clone();
                 self.unsupported(second_block(&names), head.span);
             }
