@@ -154,6 +154,35 @@ impl<'t> Builder<'t> {
         let term_name = name(inner.next().expect("grammar: term_def has a name"));
         let shape = inner.next().expect("grammar: term_def has a shape");
         let shape_span = span(&shape);
+        if shape.as_rule() == Rule::function_shape {
+            let mut pieces = shape.into_inner();
+            let keyword = pieces
+                .next()
+                .expect("grammar: function_shape has its keyword");
+            let formula_pair = pieces
+                .find(|p| p.as_rule() == Rule::formula)
+                .expect("grammar: function_shape has a formula");
+            let expr = formula(formula_pair);
+            let formula = if expr.depth > MAX_FORMULA_DEPTH {
+                self.diagnostics.push(
+                    crate::diagnostic::Problem::TooDeep {
+                        limit: MAX_FORMULA_DEPTH,
+                    }
+                    .at(expr.span),
+                );
+                None
+            } else {
+                Some(expr)
+            };
+            return TermDef {
+                name: term_name,
+                args_span: Span::new(span(&keyword).end, shape_span.end),
+                shape: name(keyword),
+                args: Vec::new(),
+                formula,
+                span: whole,
+            };
+        }
         let mut shape_parts = parts(shape).into_iter();
         let shape_name = name(shape_parts.next().expect("grammar: shape has a name"));
         let args: Vec<Number> = shape_parts.map(number).collect();
@@ -162,6 +191,7 @@ impl<'t> Builder<'t> {
             args_span: Span::new(shape_name.span.end, shape_span.end),
             shape: shape_name,
             args,
+            formula: None,
             span: whole,
         }
     }
@@ -631,6 +661,125 @@ fn parameter(pair: Pair<Rule>) -> Parameter {
 }
 
 /// `factor (* | /) factor ...`, kept as written; `deg` converts to radians.
+/// A formula rule (`formula`, `f_and`, ... `f_atom`) as a tree: binary
+/// levels fold left to right, `^` to the right, a negated literal into one.
+fn formula(pair: Pair<Rule>) -> FormulaExpr {
+    let whole = span(&pair);
+    let rule = pair.as_rule();
+    let text = pair.as_str();
+    let mut inner: Vec<Pair<Rule>> = pair
+        .into_inner()
+        .filter(|p| !matches!(p.as_rule(), Rule::lparen | Rule::rparen | Rule::comma))
+        .collect();
+    match rule {
+        Rule::formula | Rule::f_and | Rule::f_sum | Rule::f_product => {
+            let mut pieces = inner.into_iter();
+            let mut left = formula(pieces.next().expect("grammar: an operand"));
+            while let (Some(op), Some(right)) = (pieces.next(), pieces.next()) {
+                let right = formula(right);
+                let span = Span::new(left.span.start, right.span.end);
+                let depth = deeper(&[&left, &right]);
+                if depth > MAX_FORMULA_DEPTH {
+                    // Cut short: the rest is not built (a deep tree would
+                    // overflow whatever walks it, dropping it included).
+                    return too_deep(Span::new(left.span.start, whole.end));
+                }
+                left = FormulaExpr {
+                    node: FormulaNode::Operator {
+                        op: op.as_str().to_string(),
+                        args: vec![left, right],
+                    },
+                    span,
+                    depth,
+                };
+            }
+            left
+        }
+        Rule::f_unary if inner.len() == 2 => {
+            let operand = formula(inner.pop().expect("grammar: an operand"));
+            let op = inner.pop().expect("grammar: an operator");
+            let depth = deeper(&[&operand]);
+            let node = match (op.as_rule(), &operand.node) {
+                (Rule::minus, FormulaNode::Number(v)) => FormulaNode::Number(-v),
+                _ => FormulaNode::Operator {
+                    op: op.as_str().to_string(),
+                    args: vec![operand],
+                },
+            };
+            FormulaExpr {
+                node,
+                span: whole,
+                depth,
+            }
+        }
+        Rule::f_power if inner.len() == 3 => {
+            let right = formula(inner.pop().expect("grammar: an exponent"));
+            let op = inner.pop().expect("grammar: `^`");
+            let left = formula(inner.pop().expect("grammar: a base"));
+            FormulaExpr {
+                depth: deeper(&[&left, &right]),
+                node: FormulaNode::Operator {
+                    op: op.as_str().to_string(),
+                    args: vec![left, right],
+                },
+                span: whole,
+            }
+        }
+        Rule::f_unary | Rule::f_power | Rule::f_atom => {
+            formula(inner.pop().expect("grammar: one part"))
+        }
+        Rule::f_call => {
+            let mut pieces = inner.into_iter();
+            let callee = name(pieces.next().expect("grammar: a function name"));
+            let args: Vec<FormulaExpr> = pieces.map(formula).collect();
+            FormulaExpr {
+                depth: deeper(&args.iter().collect::<Vec<_>>()),
+                node: FormulaNode::Call { name: callee, args },
+                span: whole,
+            }
+        }
+        // The grammar only admits decimal literals, which Rust parses (to inf if huge).
+        Rule::float => FormulaExpr {
+            node: FormulaNode::Number(text.parse().unwrap_or(f64::NAN)),
+            span: whole,
+            depth: 1,
+        },
+        Rule::kw_pi => FormulaExpr {
+            node: FormulaNode::Number(std::f64::consts::PI),
+            span: whole,
+            depth: 1,
+        },
+        Rule::name => FormulaExpr {
+            node: FormulaNode::Name(Name {
+                text: text.to_string(),
+                span: whole,
+            }),
+            span: whole,
+            depth: 1,
+        },
+        _ => unreachable!("grammar: no other rule in a formula"),
+    }
+}
+
+/// One more than the deepest of `children` (saturating: `usize::MAX` stays).
+fn deeper(children: &[&FormulaExpr]) -> usize {
+    children
+        .iter()
+        .map(|c| c.depth)
+        .max()
+        .unwrap_or(0)
+        .saturating_add(1)
+}
+
+/// What stands for a formula cut short at `MAX_FORMULA_DEPTH`.
+fn too_deep(span: Span) -> FormulaExpr {
+    FormulaExpr {
+        node: FormulaNode::Number(f64::NAN),
+        span,
+        depth: usize::MAX,
+    }
+}
+
 fn number(pair: Pair<Rule>) -> Number {
     let whole = span(&pair);
     let mut factors = Vec::new();
