@@ -339,6 +339,21 @@ pub fn load(file: &SourceFile, folder: &Path, read: Loader) -> Result<Scenario, 
             "shorten time_limit_s or lengthen control_period_s",
         ));
     }
+    // The body is moved in sub-steps of a quarter of its radius (`run`), and a
+    // run lasts at least one period: bound the sub-steps a run may take.
+    let horizon_s = parsed.time_limit_s.max(parsed.control_period_s);
+    let reach_radii = parsed.robot.u_max * horizon_s / parsed.robot.body_radius_m;
+    if reach_radii > 25_000_000.0 {
+        errors.push(invalid(
+            Span::new(0, 0),
+            format!(
+                "a run could drive the robot {:.3e} m (u_max x max(time_limit_s, control_period_s)), more than 25,000,000 body radii: it would take too long to simulate",
+                parsed.robot.u_max * horizon_s
+            ),
+            "time_limit_s, control_period_s and [robot] u_max",
+            "shorten time_limit_s or control_period_s, or lower [robot] u_max",
+        ));
+    }
     if parsed.runs > 100_000
         || parsed.sonar.rays_per_cone > 1_000
         || parsed.sonar.angles_deg.len() > 64

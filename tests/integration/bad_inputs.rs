@@ -438,6 +438,13 @@ fn rows() -> Vec<Row> {
         ),
         row(
             "scenario",
+            "a control period of 136 years",
+            format!("{SCENARIO}control_period_s = 4294967296\n"),
+            "E0402",
+            "1:1",
+        ),
+        row(
+            "scenario",
             "a missing map",
             format!("{SCENARIO}map = \"nowhere.yaml\"\n"),
             "E0402",
