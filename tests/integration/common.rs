@@ -95,3 +95,22 @@ pub fn extended_controller_with_slow_u(value: f64) -> String {
     assert_ne!(edited, rules.trim_end(), "the edit changed nothing");
     edited
 }
+
+/// Each run of a `bbfm sim --json` document as (outcome, time, distance), the
+/// numbers as written: what two ways of running the same worlds must share
+/// bit for bit.
+pub fn sim_outcomes(json: &[u8]) -> Vec<(String, String, String)> {
+    let value = serde_json::from_slice::<serde_json::Value>(json).expect("sim --json");
+    value["runs"]
+        .as_array()
+        .expect("runs")
+        .iter()
+        .map(|r| {
+            (
+                r["outcome"].to_string(),
+                r["time_s"].to_string(),
+                r["distance_m"].to_string(),
+            )
+        })
+        .collect()
+}

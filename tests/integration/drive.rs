@@ -3,7 +3,7 @@
 //! stop command and a message with the driver still running; a recorded
 //! drive replays with zero differences, and an edit is found with its rule.
 
-use crate::common::{bbfm, extended_controller_with_slow_u, root};
+use crate::common::{bbfm, extended_controller_with_slow_u, root, sim_outcomes as outcomes};
 use serde_json::Value;
 use std::io::{BufRead, BufReader};
 use std::net::UdpSocket;
@@ -49,22 +49,6 @@ impl Drop for Driver {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
-}
-
-fn outcomes(json: &[u8]) -> Vec<(String, String, String)> {
-    let value: Value = serde_json::from_slice(json).expect("sim --json");
-    value["runs"]
-        .as_array()
-        .expect("runs")
-        .iter()
-        .map(|r| {
-            (
-                r["outcome"].to_string(),
-                r["time_s"].to_string(),
-                r["distance_m"].to_string(),
-            )
-        })
-        .collect()
 }
 
 #[test]

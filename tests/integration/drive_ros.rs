@@ -7,7 +7,7 @@
 //! and a message. Skipped with a message where ROS is not installed (failing
 //! instead under BBFM_REQUIRE_ROS=1, as .ci/run sets).
 
-use crate::common::{bbfm, extended_controller_with_slow_u, root};
+use crate::common::{bbfm, extended_controller_with_slow_u, root, sim_outcomes as runs};
 use serde_json::Value;
 use std::io::{BufRead, BufReader, Write};
 use std::os::unix::process::CommandExt;
@@ -193,22 +193,6 @@ impl Drop for Running {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
-}
-
-fn runs(json: &[u8]) -> Vec<(String, String, String)> {
-    let value: Value = serde_json::from_slice(json).expect("sim --json");
-    value["runs"]
-        .as_array()
-        .expect("runs")
-        .iter()
-        .map(|r| {
-            (
-                r["outcome"].to_string(),
-                r["time_s"].to_string(),
-                r["distance_m"].to_string(),
-            )
-        })
-        .collect()
 }
 
 /// `bbfm drive --ros` and `bbfm sim --serve --ros` on `master`: the runs' outcomes.
