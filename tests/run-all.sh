@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# The whole test suite, README's test command: `cargo test` first, then each
-# other suite present, one section per suite. A suite that cannot run here
-# says SKIP; with BBFM_REQUIRE_PYTHON=1 (CI) it fails instead.
+# README's test command: `cargo test`, then each extra suite, each in its own section.
+# A suite that cannot run here says SKIP; with BBFM_REQUIRE_PYTHON=1 (CI) the
+# Python package's fails instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-echo "== Rust: cargo test =="
+echo "=== cargo test"
 cargo test
 
-echo "== Python: the bbfm package (python/) =="
+echo "=== python: the ROS bridge's plain-Python part (ros/test_bridge.py)"
+python3 -m unittest discover -s ros -p 'test_*.py'
+
+echo "=== python: the bbfm package (python/)"
 python_skip() {
   if [ "${BBFM_REQUIRE_PYTHON:-}" = 1 ]; then
     echo "error: the Python tests cannot run: $1" >&2

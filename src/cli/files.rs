@@ -139,11 +139,23 @@ pub fn load_text(
     fusion: Option<&str>,
     profile: Option<Profile>,
 ) -> Result<(SourceFile, Controller, Tables), LoadFailure> {
-    let (mut controller, mut tables) =
-        match crate::frontend::build_as(&source, crate::frontend::Format::of(&source.name)) {
-            Ok(built) => built,
-            Err(diagnostics) => return Err(LoadFailure::Diagnostics(source, diagnostics)),
-        };
+    let format = crate::frontend::Format::of(&source.name);
+    // An FCL file of several function blocks: `--fusion` names the block.
+    let block = fusion.filter(|name| {
+        format == crate::frontend::Format::Fcl && {
+            let names = crate::interchange::fcl::block_names(&source.text);
+            names.len() > 1 && names.iter().any(|n| n == name)
+        }
+    });
+    let built = match block {
+        Some(block) => crate::frontend::build_fcl_block(&source, block),
+        None => crate::frontend::build_as(&source, format),
+    };
+    let fusion = if block.is_some() { None } else { fusion };
+    let (mut controller, mut tables) = match built {
+        Ok(built) => built,
+        Err(diagnostics) => return Err(LoadFailure::Diagnostics(source, diagnostics)),
+    };
     // `check` only warns; a command that runs the controller refuses it.
     if let Some(missing) = crate::check::not_a_controller(&controller) {
         let error = Problem::NotAController { missing }.at(Span::new(0, 0));
@@ -178,8 +190,9 @@ pub fn parse_tolerance(text: &str) -> Result<f64, String> {
 
 /// `--profile NAME`: another tool's conventions for an imported engine.
 pub fn parse_profile(name: &str) -> Result<Profile, String> {
-    Profile::from_name(name)
-        .ok_or_else(|| format!("`{name}` is not a profile (fuzzylite, pyfuzzylite or matlab)"))
+    Profile::from_name(name).ok_or_else(|| {
+        format!("`{name}` is not a profile (fuzzylite, pyfuzzylite, matlab or jfuzzylogic)")
+    })
 }
 
 /// Applies `profile` to an imported engine; a controller without the
@@ -188,6 +201,14 @@ pub fn apply_profile(path: &Path, controller: &mut Controller, profile: Profile)
     if let Err(message) = profile_applies(path, controller, profile) {
         fail!("{message}");
         return Err(USAGE);
+    }
+    // jFuzzyLogic's universes come from the file's text (what it drops).
+    if profile == Profile::Jfuzzylogic
+        && crate::frontend::Format::of(&path.display().to_string()) == crate::frontend::Format::Fcl
+        && let Ok(text) = std::fs::read_to_string(path)
+    {
+        let universes = crate::interchange::fcl::jfuzzylogic_universes(&text, controller);
+        crate::interchange::profile::apply_universes(controller, &universes);
     }
     crate::interchange::profile::apply(profile, controller);
     Ok(())

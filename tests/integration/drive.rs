@@ -3,7 +3,7 @@
 //! stop command and a message with the driver still running; a recorded
 //! drive replays with zero differences, and an edit is found with its rule.
 
-use crate::common::{bbfm, root};
+use crate::common::{bbfm, extended_controller_with_slow_u, root, sim_outcomes as outcomes};
 use serde_json::Value;
 use std::io::{BufRead, BufReader};
 use std::net::UdpSocket;
@@ -51,22 +51,6 @@ impl Drop for Driver {
     }
 }
 
-fn outcomes(json: &[u8]) -> Vec<(String, String, String)> {
-    let value: Value = serde_json::from_slice(json).expect("sim --json");
-    value["runs"]
-        .as_array()
-        .expect("runs")
-        .iter()
-        .map(|r| {
-            (
-                r["outcome"].to_string(),
-                r["time_s"].to_string(),
-                r["distance_m"].to_string(),
-            )
-        })
-        .collect()
-}
-
 #[test]
 fn the_simulated_robot_driven_over_udp_does_what_bbfm_sim_does_and_replays_exactly() {
     let log = std::env::temp_dir().join(format!("bbfm-drive-{}.jsonl", std::process::id()));
@@ -107,12 +91,7 @@ fn the_simulated_robot_driven_over_udp_does_what_bbfm_sim_does_and_replays_exact
     assert!(text.contains("u differs in 0, omega in 0"), "{text}");
 
     let edited = std::env::temp_dir().join(format!("bbfm-edited-{}.bbfm", std::process::id()));
-    let rules = std::fs::read_to_string(root().join("rules/bbfm-plus.bbfm")).expect("rules");
-    std::fs::write(
-        &edited,
-        rules.replace("param slow_u = 0.8 ", "param slow_u = 0.6 "),
-    )
-    .expect("write");
+    std::fs::write(&edited, extended_controller_with_slow_u(0.6)).expect("write");
     let changed = bbfm(&[
         "replay",
         &log_arg,

@@ -20,10 +20,10 @@ fn readme_opens_with_the_two_commands() {
     assert_eq!(blocks, ["cargo run --release", "tests/run-all.sh"]);
     let ci = std::fs::read_to_string(root().join(".ci/run")).expect(".ci/run");
     assert!(
-        ci.lines().any(|l| l.trim() == "tests/run-all.sh"),
+        ci.lines().any(|l| l.trim() == "bash tests/run-all.sh"),
         ".ci/run must run README's test command"
     );
-    let all = std::fs::read_to_string(root().join("tests/run-all.sh")).expect("tests/run-all.sh");
+    let all = std::fs::read_to_string(root().join("tests/run-all.sh")).expect("run-all.sh");
     assert!(
         all.lines().any(|l| l.trim() == "cargo test"),
         "tests/run-all.sh runs cargo test first"
